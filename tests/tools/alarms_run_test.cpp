@@ -228,6 +228,26 @@ TEST(Apollo11Load, DutyCycleThroughTheDescentWithAndWithoutTheRadarTraffic) {
         // RESUME.
         EXPECT_NEAR(shareBetween(quiet, "T5RUPT", w.t0, w.t1), (1971.0 + 24) / 8533.33, 0.002) << w.name;
     }
+    // The DAP's jet firings follow what the vehicle does. In the steady braking phase the trim
+    // gimbal holds Q and R and the P axis has nothing to do: no firing ends in a T6RUPT. The
+    // yaw-around to windows up (FINDCDUW's 10 deg/s, after XOVINFLG) fires the P jets: FULLTIME
+    // firings while the rate builds and stops, short ones (each ended by a T6RUPT) on the way,
+    // and the DAP's share of the machine rises by their counted cost.
+    const double yaw0 = tig + 320, yaw1 = tig + 380;
+    const double t6Steady = interruptRateBetween(quiet, lmg::agc::Interrupt::T6, tig + 60, tig + 280);
+    const double t6Yaw = interruptRateBetween(quiet, lmg::agc::Interrupt::T6, yaw0, yaw1);
+    std::printf("T6RUPT per second: steady P63 %.3f, yaw-around %.3f\n", t6Steady, t6Yaw);
+    EXPECT_EQ(t6Steady, 0.0);
+    EXPECT_GT(t6Yaw * (yaw1 - yaw0), 50.0);
+    // Each T6RUPT: DOT6RUPT, T6JOBCHK, T6JOB and WRITEx (56) with the RUPT sequence, lead-in and RESUME.
+    EXPECT_NEAR(shareBetween(quiet, "T6RUPT", yaw0, yaw1), t6Yaw * (3 + 8 + 56 + 13) * 12.0 / 1024000.0, 1e-5);
+    const double dapSteady = shareBetween(quiet, "T5RUPT", tig + 60, tig + 280);
+    const double dapYaw = shareBetween(quiet, "T5RUPT", yaw0, yaw1);
+    std::printf("T5RUPT share: steady P63 %.4f, yaw-around %.4f\n", dapSteady, dapYaw);
+    // At least the short firings' TJETLAW and P-axis selection (58 + 121 MCT each, one per T6RUPT).
+    EXPECT_GT(dapYaw - dapSteady, t6Yaw * (58 + 121) * 12.0 / 1024000.0 * 0.9);
+    EXPECT_LT(dapYaw - dapSteady, 0.01);
+
     const double late0 = tig + 360, late1 = tig + 440;
     // The crew's V16 N68: MONDO once a second, about 3 % of the machine (the "additional 3 percent
     // or so" of the accounts of the landing).

@@ -275,6 +275,7 @@ void World::stepTo(Mct end) {
     const Mct dt = end - state_.time;
     LMGV_ASSERT(dt > 0, dt);
     const StepInputs in = latchInputs();
+    latchedAttitude_ = in.attitude;
     const LmState start = state_;
     const double t0 = toSeconds(start.time);
     const double h = toSeconds(dt);

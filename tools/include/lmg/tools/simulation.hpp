@@ -24,6 +24,14 @@
 
 namespace lmg::tools {
 
+/// The LM DAP's jet firings in a run with the DAP's load on (CouplingConfig::dapPassMct):
+/// TJETLAW's firing passes by axis, short (ended by a T6RUPT) or long (FULLTIME).
+struct DapJetStats {
+    std::uint64_t pShort = 0, pLong = 0;   //!< P axis
+    std::uint64_t uvShort = 0, uvLong = 0; //!< U and V axes together
+    std::uint64_t t6rupts = 0;
+};
+
 class Simulation {
   public:
     /// A run built from a mission (buildRun): the AGC clock is set, the radar powered as the
@@ -77,6 +85,9 @@ class Simulation {
     /// comparison of the navigation at PIPTIME with the vehicle).
     TruthReplay truthReplay() const { return TruthReplay(worldConfig_, initial_, inputs_); }
 
+    /// The DAP's jet firings so far.
+    const DapJetStats& dapJetStats() const { return jetStats_; }
+
   private:
     struct Action {
         Mct at;
@@ -95,6 +106,7 @@ class Simulation {
     std::optional<AgcInitialConditions> agcInit_;
     std::vector<Action> actions_; //!< min-heap on (at, seq)
     std::uint64_t seq_ = 0;
+    DapJetStats jetStats_;
     std::vector<std::function<void(Simulation&)>> hooks_;
     std::unique_ptr<programs::Lgc> lgc_; //!< last: it is uninstalled before the executive goes
 };

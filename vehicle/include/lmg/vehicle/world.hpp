@@ -140,6 +140,20 @@ class World {
     std::optional<double> contactTime() const { return contactTime_; }
     const std::optional<TouchdownReport>& touchdown() const { return touchdown_; }
 
+    /// The attitude-control stand-in's commanded body angular acceleration at the present state
+    /// [rad/s^2, body axes X yaw, Y pitch, Z roll], for the command latched for the current step
+    /// (what the RCS and trim gimbal are being asked for; the DAP's machine load follows it).
+    Vec3 attitudeDemand() const {
+        return attitudeAcceleration(cfg_.attitude, latchedAttitude_, state_.q_IB, state_.w_B);
+    }
+    /// The attitude error the stand-in works on at the present state [rad, body axes]: zero unless
+    /// it is tracking an attitude.
+    Vec3 attitudeErrorNow() const {
+        return latchedAttitude_.kind == AttitudeCommand::Kind::Track
+                   ? attitudeError(state_.q_IB, latchedAttitude_.target_IB)
+                   : Vec3{};
+    }
+
     /// Usable DPS propellant [kg].
     double usablePropellant() const;
     /// Hover time the usable DPS propellant gives at the present mass [s]: the time to burn it
@@ -185,6 +199,7 @@ class World {
     bool ullage_ = false;
     Quat commanded_IB_;
     std::optional<Quat> hold_IB_;
+    AttitudeCommand latchedAttitude_{AttitudeCommand::Kind::Free, {}, {}}; //!< the last step's command
     bool contactLight_ = false;
     std::optional<double> contactTime_;
     std::optional<TouchdownReport> touchdown_;
