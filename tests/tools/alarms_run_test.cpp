@@ -266,6 +266,21 @@ TEST(Apollo11Load, DutyCycleThroughTheDescentWithAndWithoutTheRadarTraffic) {
     EXPECT_NEAR(marginP63, 0.034, 0.01);
     EXPECT_NEAR(marginP64, 0.035, 0.01);
 
+    // At the hardware figure for the traffic (each RR CDU counting at its full 6,400 pulses a
+    // second, 15.0 % of the machine, "more than this 15 percent", Mindell p. 229) with the DAP as
+    // counted, the executive still keeps up, with a thinner margin.
+    m = resolveMission("apollo11");
+    m.load.counterFraction = 2 * 6400.0 / (1024000.0 / 12.0);
+    const AlarmFlight hw = fly(m);
+    const double hwP64 = timeOf(hw.summary, "PROGRAM", 64);
+    const double hwMarginP63 = 1.0 - dutyBetween(hw, late0, late1);
+    const double hwMarginP64 = 1.0 - dutyBetween(hw, hwP64 + 10, hwP64 + 90);
+    std::printf("margin with the RR traffic at 15.0 %%: late P63 %.3f, P64 %.3f\n", hwMarginP63, hwMarginP64);
+    EXPECT_NEAR(hwMarginP63, marginP63 - 0.02, 0.006);
+    EXPECT_NEAR(hwMarginP64, marginP64 - 0.02, 0.006);
+    EXPECT_TRUE(hw.summary.alarms.empty());
+    expectLands(hw);
+
     // No executive overflow with the costs as sourced, with or without the traffic, and the landing
     // in both.
     EXPECT_TRUE(quiet.summary.alarms.empty());
@@ -280,7 +295,9 @@ TEST(Apollo11Load, DutyCycleThroughTheDescentWithAndWithoutTheRadarTraffic) {
 // the DAP at Mindell's "twenty-five milliseconds" (against the 23.1 counted). The margin above is
 // gone late in P63 once the monitor is up: a SERVICER pass stops finishing inside its 2 s, each
 // new SERVICER (FINDVAC, the next VAC area) preempts the last, and the sixth finds no VAC area:
-// 1201 (with the display jobs in the pile the eighth core set can go first: 1202). BAILOUT's
+// 1201. (The eighth core set goes first, 1202, only in the narrower band where SERVICER alone
+// still fits and the per-pass display jobs, NOVAC at SERVICER's priority and so below every
+// SERVICER, are what starves.) BAILOUT's
 // software restart flushes the crew's monitor (not restart protected: the DSKY shows the program's
 // V06 N63 again) while group 5 brings SERVICER back; the crew reads the code with V05 N09 and
 // resets the light as the script has it, keys N68 again after the first, and the landing goes on.
@@ -308,6 +325,23 @@ TEST(Apollo11Load, AtTheSourcesUpperFiguresTheExecutiveOverflowsLateInP63AndTheL
         }
     ASSERT_GE(alarmTimes.size(), 1u);
     EXPECT_EQ(f.summary.alarms.size(), alarmTimes.size());
+    // Pinned: two 1201s, 88 s and 108 s after ignition (TIG+388.1 and TIG+408.1 as measured; the
+    // record's 1202s were at TIG+317 and TIG+357, mission-data 4.1). The first comes once the LR
+    // updates have lengthened SERVICER's pass (its elapsed time at 13 %: 1.42 s at TIG+300, 1.60 s
+    // from TIG+340, 1.83 s from TIG+378): with the monitor up SERVICER alone no longer fits in its
+    // 2 s, so passes stop finishing and the SERVICERs pile (the sixth finds no VAC area);
+    // the second 20 s later, after the crew has keyed N68 again; none after that (N68 is not
+    // keyed again, as the crew stopped after the second), none in P64.
+    ASSERT_EQ(alarmTimes.size(), 2u);
+    const unsigned expectedCodes[] = {01201, 01201};
+    const double expectedTimes[] = {388.1, 408.1};
+    std::size_t k = 0;
+    for (const SummaryEvent& e : f.summary.events)
+        if (e.event == "ALARM" && k < 2) {
+            EXPECT_EQ(*e.code, expectedCodes[k]) << k;
+            EXPECT_NEAR(e.tS - tig, expectedTimes[k], 3.0) << k;
+            ++k;
+        }
     // After the monitor is keyed (TIG+300; the record's first 1202 is 11 s later, its second 51 s)
     // and before P64.
     for (double t : alarmTimes) {
