@@ -262,7 +262,12 @@ TEST(Apollo11Load, DutyCycleThroughTheDescentWithAndWithoutTheRadarTraffic) {
     // The margin left with the traffic: the executive keeps up, so no core set or VAC area runs out.
     const double marginP63 = 1.0 - dutyBetween(rr, late0, late1);
     const double marginP64 = 1.0 - dutyBetween(rr, p64 + 10, p64 + 90);
-    std::printf("margin with the RR traffic: late P63 %.3f, P64 %.3f\n", marginP63, marginP64);
+    // Where the record's first 1202 came (TIG+317, the monitor up, before the LR updates at
+    // TIG+340) the model has more to spare.
+    const double marginFirst = 1.0 - dutyBetween(rr, tig + 310, tig + 340);
+    std::printf("margin with the RR traffic: TIG+310..340 %.3f, late P63 %.3f, P64 %.3f\n", marginFirst, marginP63,
+                marginP64);
+    EXPECT_GT(marginFirst, marginP63 + 0.02);
     EXPECT_NEAR(marginP63, 0.034, 0.01);
     EXPECT_NEAR(marginP64, 0.035, 0.01);
 
@@ -275,7 +280,10 @@ TEST(Apollo11Load, DutyCycleThroughTheDescentWithAndWithoutTheRadarTraffic) {
     const double hwP64 = timeOf(hw.summary, "PROGRAM", 64);
     const double hwMarginP63 = 1.0 - dutyBetween(hw, late0, late1);
     const double hwMarginP64 = 1.0 - dutyBetween(hw, hwP64 + 10, hwP64 + 90);
-    std::printf("margin with the RR traffic at 15.0 %%: late P63 %.3f, P64 %.3f\n", hwMarginP63, hwMarginP64);
+    const double hwMarginFirst = 1.0 - dutyBetween(hw, tig + 310, tig + 340);
+    std::printf("margin with the RR traffic at 15.0 %%: TIG+310..340 %.3f, late P63 %.3f, P64 %.3f\n", hwMarginFirst,
+                hwMarginP63, hwMarginP64);
+    EXPECT_NEAR(hwMarginFirst, marginFirst - 0.02, 0.006);
     EXPECT_NEAR(hwMarginP63, marginP63 - 0.02, 0.006);
     EXPECT_NEAR(hwMarginP64, marginP64 - 0.02, 0.006);
     EXPECT_TRUE(hw.summary.alarms.empty());
