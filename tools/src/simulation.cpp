@@ -126,7 +126,9 @@ class DapJets {
         const double tj = std::min(pending, kShortMaxS);
         pending = 0;
         ++shorts;
-        offAt_.push_back(x_.machine().now() + static_cast<Mct>(std::llround(tj * static_cast<double>(agc::kMctPerSecondNum) / static_cast<double>(agc::kMctPerSecondDen))));
+        constexpr double kMctPerS =
+            static_cast<double>(agc::kMctPerSecondNum) / static_cast<double>(agc::kMctPerSecondDen);
+        offAt_.push_back(x_.machine().now() + static_cast<Mct>(std::llround(tj * kMctPerS)));
         std::sort(offAt_.begin(), offAt_.end());
         return jetcost::kTjetlawShort + selectShort;
     }
