@@ -10,5 +10,10 @@ function(lmg_add_gtest name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  # Each build tree keeps its tests' files (testing::TempDir()) in its own folder, so that two
+  # builds' suites running at once (or a leftover /tmp file of another user) cannot collide.
+  set(tmp "${CMAKE_CURRENT_BINARY_DIR}/test-tmp/")
+  file(MAKE_DIRECTORY "${tmp}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "TEST_TMPDIR=${tmp}"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
