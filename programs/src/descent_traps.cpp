@@ -140,10 +140,10 @@ Mct pitfall(DescentPrograms<A>& p, Executive& x) {
         // command counts are used ... and then reset to zero" - and "the commander may steer until
         // about 15 sec prior to the end of the phase, when the computer will stop accepting
         // steering commands" (Klumpp 1968, Manual Steering; the design objectives).
-        auto& g = p.refs().g;
-        const double ttfCs = 8 * g.TTF8.toPhysical();
-        const double endCs = 8 * g.pad.TENDAPPR.toPhysical();
-        if (-ttfCs > endCs + 1500) {
+        // The cutoff is the one N64 shows: TDISPSET counts TREDES down to it in this variant
+        // (GuidanceErasable::paperCutoff), so a click the commander makes while R1 reads more
+        // than 0 is counted, and the next pass (RGVGCALC's TREDES test) uses it.
+        if (intOf(p.refs().g.TREDES) > 0) {
             cost += countIncrements(p, bits);
             ++p.log().redesmonClicks;
         }

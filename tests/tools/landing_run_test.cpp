@@ -247,14 +247,13 @@ TEST(Klumpp1968Run, TheCommanderLandsAtThePapersSiteInBothArithmetics) {
         EXPECT_LT(td.missFt, 50.0);
         // The count: the clicks the computer took (the crew script's 18 and the commander's after
         // them). In the paper's variant the computer stops taking them 15 s before the end of the
-        // phase (PITFALL), while N64's TREDES (Luminary's TDISPSET) still counts down: the
-        // commander, who stops at TREDES 0 or P65, may make a few clicks then that are not taken.
+        // phase, and N64's TREDES counts down to that same cutoff (TDISPSET with paperCutoff), so
+        // the commander, who stops at TREDES 0, makes no click the computer does not take.
         const RedesignationSummary& r = s.redesignation;
         EXPECT_EQ(r.referenceCommands, 39);
         EXPECT_EQ(r.scriptedClicks, 18);
         EXPECT_GT(r.commanderClicks, 0);
-        EXPECT_LE(r.commands(), r.scriptedClicks + r.commanderClicks);
-        EXPECT_GE(r.commands(), r.scriptedClicks + r.commanderClicks - 10);
+        EXPECT_EQ(r.commands(), r.scriptedClicks + r.commanderClicks);
         EXPECT_LE(r.commands(), 60);
         if (std::string(arith) == "fixed") {
             // Bit-for-bit repeatable: 18 scripted and 19 refinement clicks (the paper: 21).
@@ -262,6 +261,10 @@ TEST(Klumpp1968Run, TheCommanderLandsAtThePapersSiteInBothArithmetics) {
             EXPECT_NE(f.stdoutText.find("LPD commands      37 (clicks made: 18 scripted, 19 by the simulated commander); "
                                         "the source: 39\n"),
                       std::string::npos);
+        } else {
+            // Float: 26 refinement clicks, all taken (before the display showed the cutoff, 33
+            // were made and 7 of them, after it, ignored).
+            EXPECT_EQ(r.commanderClicks, 26);
         }
         const nlohmann::json j = nlohmann::json::parse(f.summaryJson);
         EXPECT_EQ(j["redesignation"]["commands"], r.commands());

@@ -135,6 +135,11 @@ struct GuidanceErasable {
 
     // ---- Displays ----
     Sp<14, u::One> TREDES;      //!< AGC:TREDES [integer s] (03666) redesignation seconds left (0-99)
+    /// Not flight software: the mission's `redesignation = "paper"` (Klumpp 1968). TDISPSET then
+    /// counts TREDES down to the paper's steering cutoff, 15 s before the end of the phase
+    /// (TTF = -TENDAPPR), instead of to two passes before TCGFAPPR; PITFALL takes no count once
+    /// TREDES is zero.
+    bool paperCutoff = false;
     Sp<14, u::One> LOOKANGL;    //!< AGC:LOOKANGL [integer deg] (03667) LPD angle
 
     // ---- Redesignation (the RUPT10 counts and this pass's increments) ----

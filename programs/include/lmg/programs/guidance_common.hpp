@@ -58,6 +58,9 @@ struct LlgeConstants {
     Sp<14, u::One> TSCALINV = fx::octConst<A, 14, u::One>(000010);     //!< = BIT4: TTF/8 x 8, TTFDISP at 2^28 cs
     Sp<14, u::One> MINUS103 = fx::decConst<A, 14, u::One>(-103);       //!< -DEC103
     Sp<14, u::One> PLUS99 = fx::decConst<A, 14, u::One>(+99);          //!< +DEC99
+    /// Not in the listing: the paper variant's TDISPSET (Klumpp 1968) stops 15 s before the phase
+    /// ends, so it takes 15 where Luminary's -DEC103 / +DEC99 take 4 (two passes).
+    Sp<14, u::One> MINUS114 = fx::decConst<A, 14, u::One>(-114);
     Sp<0, u::One> TREDESCL = fx::decConst<A, 0, u::One>(-.08);         //!< DEC -.08
     Sp<14, u::One> DEG180 = fx::decConst<A, 14, u::One>(+180);         //!< 180DEGS DEC +180
     Sp<-1, u::Rev> HALFDEG = fx::decConst<A, -1, u::Rev>(.00278 / 2);  //!< 1/2DEG DEC +.00278 (scaled at pi rad)

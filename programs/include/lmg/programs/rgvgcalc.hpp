@@ -83,7 +83,12 @@ RedesigOutcome redesigTake(Ctx<A>& c, GuidanceErasable<A>& g, const Flags& flags
     if (bzf(c, f)) return RedesigOutcome::FlagClear;          //         BZF RGVGCALC (NO: SKIP REDESIGNATION LOGIC)
     const auto tr = ca(c, g.TREDES);                          //         CA TREDES (YES: HAS TREDES REACHED ZERO?)
     extend(c);                                                //         EXTEND
-    if (bzf(c, tr)) return RedesigOutcome::TredesZero;        //         BZF RGVGCALC (YES: SKIP REDESIGNATION LOGIC)
+    // The paper's variant (GuidanceErasable::paperCutoff): PITFALL took its counts only while
+    // TREDES was above zero, and "on the coming pass, the command counts are used" (Klumpp 1968,
+    // Manual Steering), so the pass on which TREDES reaches zero still uses the counts taken
+    // before it.
+    const bool pending = g.paperCutoff && (g.ELINCR1.toPhysical() != 0 || g.AZINCR1.toPhysical() != 0);
+    if (bzf(c, tr) && !pending) return RedesigOutcome::TredesZero; //  BZF RGVGCALC (YES: SKIP REDESIGNATION LOGIC)
 
     inhint(c);                                                //         INHINT
     auto el = ca(c, g.ELINCR1);                               //         CA ELINCR1

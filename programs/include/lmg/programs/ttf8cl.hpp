@@ -155,7 +155,8 @@ bool rootpsrs(Ctx<A>& c, GuidanceErasable<A>& g) {
 /// TDISPSET (pages 825-826), entered by TC TDISPSET: TTFDISP = TTF for Noun 63/64, and
 /// TREDES = the redesignation seconds left, which "BECOMES ZERO TWO PASSES BEFORE TCGFAPPR
 /// IS REACHED": clamp(whole(-.08 (TCGFAPPR + TTF/8)) - 4, 0, 99) through the two overflow
-/// limiters (TREDES is -0 when clamped at zero).
+/// limiters (TREDES is -0 when clamped at zero). With GuidanceErasable::paperCutoff (the paper's
+/// variant) it is clamp(whole(-(TENDAPPR + TTF)) - 15, 0, 99): zero from 15 s before P64 ends.
 template <class A>
 void tdispset(Ctx<A>& c, GuidanceErasable<A>& g) {
     using namespace lmg::fixedpoint;
@@ -166,14 +167,18 @@ void tdispset(Ctx<A>& c, GuidanceErasable<A>& g) {
     (void)dxch(c, disp, g.TTFDISP);                 //          DXCH TTFDISP
     other(c);                                       //          CA EBANK5 (TREDES BECOMES ZERO TWO PASSES
     other(c);                                       //          TS EBANK   BEFORE TCGFAPPR IS REACHED)
-    auto s = ca(c, g.appr.TCGF);                    //          CA TCGFAPPR
+    // The paper's variant (Klumpp 1968, Functional Description: "The commander may steer until
+    // about 15 sec prior to the end of the phase, when the computer will stop accepting steering
+    // commands") counts down to that cutoff, TENDAPPR + 15 s before the terminus, so that N64's
+    // R1, which the commander reads, shows the computer's own limit.
+    auto s = ca(c, g.paperCutoff ? g.pad.TENDAPPR : g.appr.TCGF); //  CA TCGFAPPR
     other(c);                                       //          INCR BBANK
     other(c);                                       //          INCR BBANK
     s = ad(c, s, hi(g.TTF8));                       //          AD TTF/8
     extend(c);                                      //          EXTEND
     // MP TREDESCL: the high word is the whole number of seconds (TTF/8 in 8-cs units x -.08).
     auto secs = relabel<14, u::One>(wholePart(mp(c, s, k.TREDESCL)));
-    secs = ad(c, secs, k.MINUS103);                 //          AD -DEC103
+    secs = ad(c, secs, g.paperCutoff ? k.MINUS114 : k.MINUS103); //  AD -DEC103
     secs = minZeroThroughL(c, secs);                //          AD NEGMAX / TS L / CS L / AD L
     secs = ad(c, secs, k.PLUS99);                   //          AD +DEC99
     (void)maxZeroInto(c, secs, g.TREDES);           //          AD POSMAX / TS TREDES / CS TREDES / ADS TREDES
