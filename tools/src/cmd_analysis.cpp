@@ -50,7 +50,8 @@ double referenceDv(const std::string& path) {
 }
 
 struct ObjectivesOptions {
-    std::string telemetry, reference;
+    std::string telemetry, reference, referenceMission;
+    std::string arith = "fixed";
     double referenceDvFps = std::numeric_limits<double>::quiet_NaN();
     bool json = false;
     ObjectiveLimits limits;
@@ -82,13 +83,20 @@ void addObjectivesCommand(CLI::App& app) {
 and prints each objective with PASS, FAIL or INFO and the measured value. docs/analysis.md says
 how each one is measured. Exit status: 0 if none failed, 1 if one did, 2 on an input error.
   lmguide objectives --telemetry run.csv
-  lmguide objectives --telemetry redesignated.csv --reference undesignated.csv --json)");
+  lmguide objectives --telemetry redesignated.csv --reference undesignated.csv --json
+  lmguide objectives --telemetry run.csv --reference-mission klumpp1968 --arith fixed)");
     cmd->add_option("--telemetry", o->telemetry, "the run's telemetry CSV")->required();
     cmd->add_option("--reference", o->reference,
                     "the undesignated run (telemetry .csv or objectives --json .json) for the "
                     "characteristic velocity");
     cmd->add_option("--reference-dv-fps", o->referenceDvFps,
                     "or the undesignated run's delta-v at its approach terminus, ft/s");
+    cmd->add_option("--reference-mission", o->referenceMission,
+                    "or fly the undesignated landing of this mission (built-in name or file) for "
+                    "the reference");
+    cmd->add_option("--arith", o->arith, "the arithmetic of the --reference-mission flight")
+        ->check(CLI::IsMember({"fixed", "float"}))
+        ->capture_default_str();
     cmd->add_option("--dv-limit-fps", o->dvLimitFps,
                     "judge objective 1: PASS if the excess over the reference is at most this");
     cmd->add_option("--hover-rod-fps", o->limits.hoverRodFps,
@@ -102,13 +110,19 @@ how each one is measured. Exit status: 0 if none failed, 1 if one did, 2 on an i
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--json", o->json, "print the result as JSON");
     cmd->callback([o]() {
-        if (!o->reference.empty() && !std::isnan(o->referenceDvFps))
-            throw InputError("objectives: give --reference or --reference-dv-fps, not both");
+        const int given = int(!o->reference.empty()) + int(!std::isnan(o->referenceDvFps)) +
+                          int(!o->referenceMission.empty());
+        if (given > 1)
+            throw InputError("objectives: give one of --reference, --reference-dv-fps and "
+                             "--reference-mission");
         std::optional<double> ref;
         if (!o->reference.empty())
             ref = referenceDv(o->reference);
         else if (!std::isnan(o->referenceDvFps))
             ref = o->referenceDvFps;
+        else if (!o->referenceMission.empty())
+            ref = undesignatedDeltaVFps(resolveMission(o->referenceMission),
+                                        o->arith == "float" ? calc::Arith::Float : calc::Arith::Fixed);
         ObjectiveLimits limits = o->limits;
         if (!std::isnan(o->dvLimitFps)) {
             if (!ref)

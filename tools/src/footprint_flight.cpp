@@ -114,4 +114,13 @@ double footprintH0Ft(const Mission& m, calc::Arith arith) {
     return f.rows[ap.startRow].altitudeFt;
 }
 
+double undesignatedDeltaVFps(const Mission& m, calc::Arith arith) {
+    const Flight f = fly(m, arith, undesignatedOrbitScript(m));
+    const ApproachPhase ap = findApproachPhase(f.rows);
+    if (!ap.found || std::isnan(ap.deltaVUsedFps))
+        throw InputError(m.path + ": objectives: the undesignated landing has no approach-phase "
+                                  "terminus with a delta-v, so there is no reference");
+    return ap.deltaVUsedFps;
+}
+
 } // namespace lmg::tools

@@ -85,6 +85,28 @@ std::optional<double> firstTimeBelow(const Series& s, double thr, bool inclusive
     return std::nullopt;
 }
 
+/// The first time at which a <= ta and b <= tb both hold, for two series sampled at the same
+/// times: the first sample where both do, its time moved back within the span before it to the
+/// later of the two crossings (each linear there); none if no sample has both.
+std::optional<double> firstTimeBothBelow(const Series& a, double ta, const Series& b, double tb) {
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+        if (!(a.v[k] <= ta && b.v[k] <= tb))
+            continue;
+        if (k == 0)
+            return a.t[0];
+        double t = a.t[k - 1];
+        auto cross = [&](const Series& s, double thr) {
+            if (s.v[k - 1] <= thr)
+                return s.t[k - 1];
+            const double u = (thr - s.v[k - 1]) / (s.v[k] - s.v[k - 1]);
+            return s.t[k - 1] + (s.t[k] - s.t[k - 1]) * u;
+        };
+        t = std::max(cross(a, ta), cross(b, tb));
+        return t;
+    }
+    return std::nullopt;
+}
+
 /// The part of a series from time t0 on, starting with the interpolated value at t0.
 Series from(const Series& s, double t0) {
     Series out;
@@ -386,30 +408,30 @@ ObjectivesReport evaluateObjectives(const std::vector<TelemetryRow>& rows, const
         if (!ap.found) {
             out.push_back(notMeasured(r, kNoApproach));
         } else {
-            const std::size_t i0 = ap.redesignationRow.value_or(a);
-            std::vector<double> psi;
+            // The track headings of rows k0..k1 (those fast enough to have one), unwrapped.
             bool nan = false;
-            for (std::size_t k = i0; k <= b; ++k) {
-                const double fw = rows[k].forwardVelocityFps, lt = rows[k].lateralVelocityFps;
-                nan = nan || std::isnan(fw) || std::isnan(lt);
-                if (!(std::hypot(fw, lt) >= L.trackMinSpeedFps))
-                    continue;
-                double h = std::atan2(lt, fw) * 180.0 / 3.14159265358979323846;
-                if (!psi.empty()) { // unwrap: each step the short way round
-                    while (h - psi.back() > 180)
-                        h -= 360;
-                    while (h - psi.back() < -180)
-                        h += 360;
+            auto headings = [&](std::size_t k0, std::size_t k1) {
+                std::vector<double> psi;
+                for (std::size_t k = k0; k <= k1; ++k) {
+                    const double fw = rows[k].forwardVelocityFps, lt = rows[k].lateralVelocityFps;
+                    nan = nan || std::isnan(fw) || std::isnan(lt);
+                    if (!(std::hypot(fw, lt) >= L.trackMinSpeedFps))
+                        continue;
+                    double h = std::atan2(lt, fw) * 180.0 / 3.14159265358979323846;
+                    if (!psi.empty()) { // unwrap: each step the short way round
+                        while (h - psi.back() > 180)
+                            h -= 360;
+                        while (h - psi.back() < -180)
+                            h += 360;
+                    }
+                    psi.push_back(h);
                 }
-                psi.push_back(h);
-            }
-            if (nan) {
-                out.push_back(notMeasured(r, "the velocity columns have no value in the approach "
-                                             "phase"));
-            } else {
-                // A path without S turns has a monotonic track heading. The larger of the two
-                // net excursions is the turn; the other (largest rise after a low, or fall after
-                // a high, whichever is smaller) is the reversal against it.
+                return psi;
+            };
+            // A path without S turns has a monotonic track heading. The larger of the two net
+            // excursions is the turn; the other (largest rise after a low, or fall after a high,
+            // whichever is smaller) is the reversal against it.
+            auto reversalOf = [](const std::vector<double>& psi) {
                 double up = 0, down = 0;
                 if (!psi.empty()) {
                     double lo = psi[0], hi = psi[0];
@@ -420,20 +442,65 @@ ObjectivesReport evaluateObjectives(const std::vector<TelemetryRow>& rows, const
                         hi = std::max(hi, h);
                     }
                 }
-                const double reversal = std::min(up, down);
-                const double net = psi.empty() ? 0 : psi.back() - psi.front();
+                return std::min(up, down);
+            };
+            // The paths: each LPD command makes a new redesignation point, and the path from it
+            // to its landing site runs to the next command (the paper's "plan view of the path
+            // from the redesignation point to the landing site"; its Targeting section: "there
+            // can be no S turns in the plan view of the path to a redesignated landing site").
+            // A command's path starts at the row of the pass that took it: that row's velocity
+            // is still the old path's, the new site steers from there on. Without a
+            // redesignation the path is the approach phase's.
+            bool counts = true;
+            for (std::size_t k = a; k <= b; ++k)
+                counts = counts && rows[k].lpdCommands >= 0;
+            std::vector<std::size_t> starts;
+            if (!ap.redesignationRow) {
+                starts.push_back(a);
+            } else {
+                for (std::size_t k = *ap.redesignationRow + 1; k <= b; ++k) {
+                    const bool cmd =
+                        counts ? rows[k].lpdCommands > rows[k - 1].lpdCommands
+                               : std::hypot(rows[k].siteDownrangeFt - rows[k - 1].siteDownrangeFt,
+                                            rows[k].siteCrossrangeFt - rows[k - 1].siteCrossrangeFt) > 10.0;
+                    if (cmd)
+                        starts.push_back(k);
+                }
+            }
+            double reversal = 0, worstFrom = rows[starts.front()].tS;
+            for (std::size_t j = 0; j < starts.size(); ++j) {
+                const std::size_t k1 = j + 1 < starts.size() ? starts[j + 1] : b;
+                const double rv = reversalOf(headings(starts[j], k1));
+                if (rv > reversal) {
+                    reversal = rv;
+                    worstFrom = rows[starts[j]].tS;
+                }
+            }
+            const std::size_t i0 = ap.redesignationRow.value_or(a);
+            const std::vector<double> whole = headings(i0, b);
+            const double wholeReversal = reversalOf(whole);
+            if (nan) {
+                out.push_back(notMeasured(r, "the velocity columns have no value in the approach "
+                                             "phase"));
+            } else {
+                const double net = whole.empty() ? 0 : whole.back() - whole.front();
                 r.verdict = passIf(reversal <= L.sTurnToleranceDeg);
                 r.measured = f2(reversal) + " deg";
                 r.values = {{"reversal_deg", reversal},
                             {"net_turn_deg", net},
                             {"from_s", rows[i0].tS},
-                            {"headings", static_cast<double>(psi.size())}};
+                            {"headings", static_cast<double>(whole.size())},
+                            {"paths", static_cast<double>(starts.size())},
+                            {"worst_path_s", worstFrom},
+                            {"whole_track_reversal_deg", wholeReversal}};
                 r.detail = std::string("track from ") + at(rows[i0].tS) +
                            (ap.redesignationRow ? " (the redesignation point)"
                                                 : " (the approach start; no redesignation)") +
                            " to the terminus: net turn " + f1(std::fabs(net)) + " deg " +
-                           (net < 0 ? "left" : "right") + ", largest reversal " + f2(reversal) +
-                           " deg";
+                           (net < 0 ? "left" : "right") + "; " + std::to_string(starts.size()) +
+                           (starts.size() == 1 ? " path" : " paths") +
+                           ", largest reversal " + f2(reversal) + " deg (path from " +
+                           at(worstFrom) + "); over the whole track " + f2(wholeReversal) + " deg";
                 out.push_back(r);
             }
         }
@@ -470,9 +537,18 @@ ObjectivesReport evaluateObjectives(const std::vector<TelemetryRow>& rows, const
                 out.push_back(notMeasured(*r, why));
         } else {
             const std::optional<double> t400 = crossing(400), t200 = crossing(200);
+            // The hover point: the LM hovers when it has stopped, so it is the first time from
+            // the 400 ft crossing at which both the rate of descent and the forward velocity are
+            // "nominally 0" (Klumpp 1968 objectives 5b and 5c: the rate of descent goes "to
+            // nominally 0 fps (hover)" and the forward velocity is "nominally 0 fps at hover
+            // altitude and below"). The descent rate alone does not make a hover: it falls under
+            // its limit while the approach guidance still carries the LM forward at 14 ft/s
+            // (klumpp1968, 137 ft); the paper's hover follows its "transition to hover" and is
+            // flown by "velocity-error-nulling" (Introduction), Luminary's P65.
             std::optional<double> tHover;
             if (t400)
-                tHover = firstTimeBelow(from(rod, *t400), L.hoverRodFps, true);
+                tHover = firstTimeBothBelow(from(rod, *t400), L.hoverRodFps, from(hs, *t400),
+                                            L.hoverFwdFps);
             if (t400) {
                 const double v = valueAt(rod, *t400);
                 r400.verdict = passIf(v <= L.rodAt400MaxFps);
@@ -488,12 +564,18 @@ ObjectivesReport evaluateObjectives(const std::vector<TelemetryRow>& rows, const
                 rh.verdict = passIf(h >= L.hoverMinAltitudeFt);
                 rh.measured = f1(h) + " ft";
                 rh.values = {{"hover_altitude_ft", h}, {"at_s", *tHover}};
-                rh.detail =
-                    "the descent rate falls to " + f1(L.hoverRodFps) + " ft/s at " + at(*tHover);
+                rh.values.push_back({"hover_rate_of_descent_fps", valueAt(rod, *tHover)});
+                rh.values.push_back({"hover_forward_velocity_fps", valueAt(hs, *tHover)});
+                rh.detail = "the LM hovers (descent rate <= " + f1(L.hoverRodFps) +
+                            " ft/s and horizontal speed <= " + f1(L.hoverFwdFps) + " ft/s: " +
+                            f1(valueAt(rod, *tHover)) + " and " + f1(valueAt(hs, *tHover)) +
+                            ") from " + at(*tHover);
                 out.push_back(rh);
             } else {
-                out.push_back(notMeasured(rh, t400 ? "the descent rate never falls to " +
-                                                         f1(L.hoverRodFps) + " ft/s below 400 ft"
+                out.push_back(notMeasured(rh, t400 ? "the LM never hovers below 400 ft (descent "
+                                                         "rate <= " + f1(L.hoverRodFps) +
+                                                         " ft/s and horizontal speed <= " +
+                                                         f1(L.hoverFwdFps) + " ft/s)"
                                                    : whyNot(400)));
             }
             if (t400) {

@@ -40,4 +40,11 @@ FlyCaseFn footprintFlight(const Mission& m, calc::Arith arith, const ObjectiveLi
 /// InputError if that landing never reaches P64.
 double footprintH0Ft(const Mission& m, calc::Arith arith);
 
+/// The reference for objective 1 (Klumpp 1968: "the preplanned trajectory (unredesignated) [uses]
+/// minimum fuel consistent with visibility constraints"): flies the mission's undesignated
+/// landing (its crew script without LPD clicks and commander) and returns its delta_v_used_fps
+/// at the approach terminus. Throws InputError if that landing never reaches P64 or the value is
+/// missing.
+double undesignatedDeltaVFps(const Mission& m, calc::Arith arith);
+
 } // namespace lmg::tools
