@@ -12,7 +12,10 @@ using fixedpoint::FloatArith;
 template <class A>
 DescentPrograms<A>::DescentPrograms(Lgc& lgc, DescentRefs<A> refs, LlgeVariant variant, DescentHooks hooks,
                                     RedesignationMode mode)
-    : lgc_(lgc), x_(lgc.executive()), r_(refs), variant_(variant), hooks_(std::move(hooks)), mode_(mode) {}
+    : lgc_(lgc), x_(lgc.executive()), r_(refs), variant_(variant), hooks_(std::move(hooks)), mode_(mode) {
+    // The paper's variant shows its own steering cutoff in TREDES (TDISPSET, docs/programs.md).
+    r_.g.paperCutoff = mode == RedesignationMode::Paper;
+}
 
 template <class A>
 DescentPrograms<A>::~DescentPrograms() = default;

@@ -30,7 +30,6 @@ LandingSoftware<A>::LandingSoftware(Lgc& lgc, LlgeVariant variant, Redesignation
     flight_ = std::make_unique<FlightSoftware<A>>(x, &lgc);
     FlightErasable<A>& e = flight_->erasable();
     e.variant = variant;
-    e.guid.paperCutoff = mode == RedesignationMode::Paper;
 
     ErasableRegistry& reg = lgc.erasable();
     if constexpr (A::kFixed) {

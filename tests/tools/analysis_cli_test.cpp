@@ -164,7 +164,14 @@ TEST(ObjectivesCli, InputErrorsExitTwoNamingTheFileLineAndColumn) {
     out = lmguide("objectives --telemetry " + ok + " --reference " + ok + " --reference-dv-fps 3",
                   rc);
     EXPECT_EQ(rc, 2);
-    EXPECT_NE(out.find("not both"), std::string::npos) << out;
+    EXPECT_NE(out.find("give one of --reference, --reference-dv-fps and --reference-mission"),
+              std::string::npos)
+        << out;
+    out = lmguide("objectives --telemetry " + ok + " --reference-dv-fps 3 --reference-mission klumpp1968", rc);
+    EXPECT_EQ(rc, 2);
+    out = lmguide("objectives --telemetry " + ok + " --reference-mission nosuchmission", rc);
+    EXPECT_EQ(rc, 2);
+    EXPECT_NE(out.find("nosuchmission"), std::string::npos) << out;
     out = lmguide("objectives --telemetry " + ok + " --dv-limit-fps 3", rc);
     EXPECT_EQ(rc, 2);
     out = lmguide("objectives", rc); // --telemetry is required

@@ -3,6 +3,8 @@
 // coupling's channel 31 and 16 bits and interrupts; the counts are read in the erasable.
 #include "descent_rig.hpp"
 
+#include <lmg/programs/ttf8cl.hpp>
+
 #include <gtest/gtest.h>
 
 namespace lmg::testing {
@@ -123,8 +125,17 @@ TEST(Redesmon, BothArithmeticsCountTheSame) {
 TEST(PaperRedesignation, CountsAtTheInterruptAndStops15sBeforeTheEndOfThePhase) {
     Trap r("klumpp1968");
     ASSERT_EQ(r.prog->redesignationMode(), programs::RedesignationMode::Paper);
+    ASSERT_TRUE(r.g.paperCutoff);
     r.enterP64();
-    r.g.TTF8 = fx::AgcArith::Dp<14, fx::unit::Cs>::fromPhysical(-10000.0 / 8).value; // TTF -100 s
+    // The pass's TDISPSET sets TREDES from TTF: in this variant it counts down to TENDAPPR
+    // (12 s) + 15 s before the terminus, the cutoff N64 shows the commander.
+    auto atTtf = [&](double ttfS) {
+        r.g.TTF8 = fx::AgcArith::Dp<14, fx::unit::Cs>::fromPhysical(ttfS * 100 / 8).value;
+        fx::AgcArith::Context c;
+        programs::tdispset(c, r.g);
+        return programs::intOf(r.g.TREDES);
+    };
+    EXPECT_EQ(atTtf(-100), 100 - 12 - 15);
     r.sim->coupling().clickLpd(LpdDirection::Forward);
     r.runSeconds(0.05);
     EXPECT_NEAR(r.el(), kEl, 1e-4) << "counted in the interrupt, the stick still out of detent";
@@ -132,11 +143,27 @@ TEST(PaperRedesignation, CountsAtTheInterruptAndStops15sBeforeTheEndOfThePhase) 
     EXPECT_NEAR(r.el(), kEl, 1e-4) << "once per manipulation";
     r.lpd(LpdDirection::Left);
     EXPECT_NEAR(r.az(), -kAz, 1e-4);
-    // TTF -26 s: TENDAPPR (12 s) + 15 s is past, the computer takes no more commands.
-    r.g.TTF8 = fx::AgcArith::Dp<14, fx::unit::Cs>::fromPhysical(-2600.0 / 8).value;
+    // TTF -28 s: TREDES 1, still taken.
+    EXPECT_EQ(atTtf(-28), 1);
     r.lpd(LpdDirection::Forward);
-    EXPECT_NEAR(r.el(), kEl, 1e-4);
-    EXPECT_EQ(r.prog->log().redesmonClicks, 2);
+    EXPECT_NEAR(r.el(), 2 * kEl, 1e-4);
+    // TTF -27 s: TREDES 0, the computer takes no more commands.
+    EXPECT_EQ(atTtf(-27), 0);
+    r.lpd(LpdDirection::Forward);
+    EXPECT_NEAR(r.el(), 2 * kEl, 1e-4);
+    EXPECT_EQ(r.prog->log().redesmonClicks, 3);
+}
+
+// Luminary's TDISPSET for the same TTF (apollo12): TREDES counts down to two passes before
+// TCGFAPPR, whatever the end of the phase.
+TEST(PaperRedesignation, LuminaryTredesIsUnchanged) {
+    Trap r("apollo12");
+    ASSERT_FALSE(r.g.paperCutoff);
+    r.g.TTF8 = fx::AgcArith::Dp<14, fx::unit::Cs>::fromPhysical(-100.0 * 100 / 8).value;
+    fx::AgcArith::Context c;
+    programs::tdispset(c, r.g);
+    const double tcgf = 8 * r.g.appr.TCGF.toPhysical() / 100;
+    EXPECT_EQ(programs::intOf(r.g.TREDES), static_cast<int>(100 - tcgf) - 4);
 }
 
 TEST(Descbits, RodClicksCountPlusAndMinusOneAndReleaseQuietly) {

@@ -405,3 +405,45 @@ TEST(ObjectivesOutput, JsonCarriesTheSameVerdictsAndValues) {
     EXPECT_DOUBLE_EQ(referenceDvFromObjectivesJson(objectivesJson(r), "r.json"), 7000);
     EXPECT_THROW(referenceDvFromObjectivesJson("{\"approach\": {}}", "r.json"), InputError);
 }
+
+// Klumpp 1968 5b/5c: a hover is the LM stopped. The descent rate at 5 ft/s from t = 230 while the
+// LM still moves at 30 ft/s is not yet a hover; it hovers when the speed too is down to 10 ft/s.
+TEST(Objectives, TheHoverPointNeedsBothSpeedsNominallyZero) {
+    SyntheticRun s;
+    s.speed = [](double t) { return t <= 180 ? 500 - 5.625 * (t - 100) : std::max(0.0, 50 - 0.5 * (t - 180)); };
+    // 0.5 ft/s per s from 50 at t = 180: 30 at 220, 10 at t = 260 (past the end: 240 has 20).
+    ObjectivesReport r = run(s);
+    EXPECT_EQ(get(r, "5b-hover").verdict, Verdict::Fail);
+    EXPECT_EQ(get(r, "5b-hover").measured, "not measured");
+    // 50 ft/s to t = 196, then 1 ft/s less each second: 10 ft/s at t = 236.
+    s.speed = [](double t) { return t <= 180 ? 500 - 5.625 * (t - 100) : t <= 196 ? 50.0 : 50 - (t - 196); };
+    r = run(s);
+    EXPECT_NEAR(value(get(r, "5b-hover"), "at_s"), 236, kTol);
+    EXPECT_NEAR(value(get(r, "5b-hover"), "hover_forward_velocity_fps"), 10, kTol);
+    EXPECT_NEAR(value(get(r, "5b-hover"), "hover_rate_of_descent_fps"), 5, kTol);
+    EXPECT_EQ(get(r, "5c-hover").verdict, Verdict::Pass); // 10 at the hover point, less after
+    // The old reading (the descent rate alone) would have put the hover at t = 230, 30 ft/s.
+    EXPECT_NEAR(value(get(r, "5c-hover"), "hover_forward_velocity_fps"), 10, kTol);
+}
+
+// 5a per redesignation: a second command that turns the LM back starts a new path (no S turn in
+// the path to either site); a reversal within one path is one.
+TEST(Objectives, ACommandThatReversesTheTurnStartsANewPath) {
+    SyntheticRun s;
+    s.lpdCommands = [](double t) { return t >= 150 ? 13 : t >= 106 ? 12 : 0; };
+    s.headingDeg = [](double t) {
+        if (t < 104)
+            return 0.0;
+        return t <= 150 ? -10 * (t - 104) / 46 : -10 + 15 * (t - 150) / 50;
+    };
+    ObjectivesReport r = run(s);
+    EXPECT_EQ(get(r, "5a").verdict, Verdict::Pass);
+    EXPECT_NEAR(value(get(r, "5a"), "paths"), 2, 1e-9);
+    EXPECT_NEAR(value(get(r, "5a"), "whole_track_reversal_deg"), 10, 1e-9);
+    // The same track with the second command's rise at 170 instead: the turn back from 150 is
+    // inside the first path.
+    s.lpdCommands = [](double t) { return t >= 170 ? 13 : t >= 106 ? 12 : 0; };
+    r = run(s);
+    EXPECT_EQ(get(r, "5a").verdict, Verdict::Fail);
+    EXPECT_NEAR(value(get(r, "5a"), "worst_path_s"), 104, kTol);
+}

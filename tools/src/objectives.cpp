@@ -448,8 +448,8 @@ ObjectivesReport evaluateObjectives(const std::vector<TelemetryRow>& rows, const
             // to its landing site runs to the next command (the paper's "plan view of the path
             // from the redesignation point to the landing site"; its Targeting section: "there
             // can be no S turns in the plan view of the path to a redesignated landing site").
-            // A command's path starts at the row of the pass that took it: that row's velocity
-            // is still the old path's, the new site steers from there on. Without a
+            // A command's path starts at its redesignation point, the last row before the
+            // count rises (as for the first command, ApproachPhase::redesignationRow). Without a
             // redesignation the path is the approach phase's.
             bool counts = true;
             for (std::size_t k = a; k <= b; ++k)
@@ -464,7 +464,7 @@ ObjectivesReport evaluateObjectives(const std::vector<TelemetryRow>& rows, const
                                : std::hypot(rows[k].siteDownrangeFt - rows[k - 1].siteDownrangeFt,
                                             rows[k].siteCrossrangeFt - rows[k - 1].siteCrossrangeFt) > 10.0;
                     if (cmd)
-                        starts.push_back(k);
+                        starts.push_back(k - 1);
                 }
             }
             double reversal = 0, worstFrom = rows[starts.front()].tS;
@@ -602,7 +602,9 @@ ObjectivesReport evaluateObjectives(const std::vector<TelemetryRow>& rows, const
                 const Series below = from(hs, *tHover);
                 const auto mx = std::max_element(below.v.begin(), below.v.end());
                 const double t = below.t[static_cast<std::size_t>(mx - below.v.begin())];
-                fh.verdict = passIf(*mx <= L.hoverFwdFps);
+                // At the hover point the speed is the limit itself when the hover point is its
+                // crossing; the interpolation can land a rounding error above it.
+                fh.verdict = passIf(*mx <= L.hoverFwdFps * (1 + 1e-12));
                 fh.measured = f1(*mx) + " ft/s";
                 fh.values = {{"max_forward_velocity_fps", *mx},
                              {"at_s", t},
