@@ -14,6 +14,10 @@
 //  - the float run stays within tolerances of the fixed one;
 //  - the command's input errors exit 2 with a message naming the option or file and line.
 #include <lmg/tools/cli_options.hpp>
+#include <lmg/tools/footprint_flight.hpp>
+#include <lmg/tools/mission.hpp>
+#include <lmg/tools/objectives.hpp>
+#include <lmg/tools/run_files.hpp>
 #include <lmg/tools/session.hpp>
 
 #include <gtest/gtest.h>
@@ -272,6 +276,39 @@ TEST(Klumpp1968Run, TheCommanderLandsAtThePapersSiteInBothArithmetics) {
         EXPECT_EQ(j["redesignation"]["scripted_clicks"], 18);
         EXPECT_EQ(j["redesignation"]["reference_commands"], 39);
         EXPECT_TRUE(s.alarms.empty());
+    }
+}
+
+// Issue 7's done-when: the klumpp1968 run passes the objectives the paper says its sample
+// trajectory met (it "landed on the left edge of the landing footprint", where "any trajectory
+// ... should meet all the objectives"), with the readings of docs/analysis.md; objective 1 is
+// compared with the undesignated landing flown in the same arithmetic.
+TEST(Klumpp1968Run, MeetsThePapersDesignObjectivesInBothArithmetics) {
+    const Mission m = resolveMission("klumpp1968");
+    for (const char* arith : {"fixed", "float"}) {
+        SCOPED_TRACE(arith);
+        const std::string tag = std::string("obj_") + arith;
+        const Flown f = fly(arith, tag, "klumpp1968");
+        const TelemetryTable t = readTelemetryCsv(tmp(tag + ".csv"));
+        const double ref =
+            undesignatedDeltaVFps(m, std::string(arith) == "float" ? calc::Arith::Float : calc::Arith::Fixed);
+        const ObjectivesReport r = evaluateObjectives(t.rows, {}, ref);
+        for (const ObjectiveResult& x : r.results)
+            EXPECT_NE(x.verdict, Verdict::Fail) << x.id << " " << x.measured << ": " << x.detail;
+        ASSERT_NE(r.find("1"), nullptr);
+        EXPECT_EQ(r.find("1")->verdict, Verdict::Info); // the paper gives no number for "near"
+        double excess = -1, hoverFt = 0;
+        for (const ObjectiveValue& v : r.find("1")->values)
+            if (v.key == "excess_fps")
+                excess = v.value;
+        for (const ObjectiveValue& v : r.find("5b-hover")->values)
+            if (v.key == "hover_altitude_ft")
+                hoverFt = v.value;
+        // 12,000 ft forward and 5,000 ft left costs 214-225 ft/s over the undesignated run.
+        EXPECT_GT(excess, 150);
+        EXPECT_LT(excess, 300);
+        EXPECT_GT(hoverFt, 100);
+        EXPECT_LT(hoverFt, 130);
     }
 }
 
