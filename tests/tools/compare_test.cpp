@@ -201,8 +201,12 @@ TEST(CompareShadow, Klumpp1968DifferencesSmallButNotZero) {
         {"ACG.z", {4000, 0.031}},    {"/AFC/", {4000, 0.031}},    {"FC", {8, 100}},
         {"LOOKANGL", {1, 1}},        {"LAND.x", {3, 0.6}},        {"LAND.y", {3, 0.6}},
         {"LAND.z", {4, 0.9}},        {"CG.0", {4, 3e-8}},         {"CG.2", {25, 1.9e-7}},
-        {"CG.5", {13000, 1e-4}},     {"CG.6", {25, 1.9e-7}},      {"DELCDUY", {4, 0.05}},
+        {"CG.5", {450000, 3.4e-3}},  {"CG.6", {260, 2e-6}},       {"DELCDUY", {4, 0.05}},
     });
+    // klumpp1968 flies the paper's guidance frame (eq. 15, GAINAPPR = 1): CG's second row is
+    // unit(L x (R - T V/4)), whose horizontal part shrinks with T, so in the last CG pass
+    // (|TTF| just above TCGFAPPR) its 2^24 m words leave the fixed row 1.7e-3 from the twin's
+    // (measured 223,367 LSB of CG.5 and CG.7 at 200.7 s; CG.6 130 LSB).
 }
 
 /// The twin counts where the AGC would have left a scale; in these runs the limiter idioms fire
@@ -281,20 +285,21 @@ TEST(CompareClosedLoop, Klumpp1968TouchdownsClose) {
     EXPECT_EQ(r.floating.result, RunResult::Landed);
     const TouchdownSummary &a = *r.fixed.touchdown, &b = *r.floating.touchdown;
     const double dpos = std::hypot(b.downrangeFt - a.downrangeFt, b.crossrangeFt - a.crossrangeFt);
-    // Measured: 10.4 ft, -0.01 ft/s, +0.17 ft/s, +16.3 lb, -1.5 s.
-    EXPECT_LT(dpos, 50.0);
+    // Measured: 33.2 ft, -0.01 ft/s, +0.14 ft/s, +39.1 lb, -3.5 s.
+    EXPECT_LT(dpos, 70.0);
     EXPECT_LT(std::fabs(b.verticalSpeedFps - a.verticalSpeedFps), 0.5);
     EXPECT_LT(std::fabs(b.horizontalSpeedFps - a.horizontalSpeedFps), 0.5);
-    EXPECT_LT(std::fabs(b.propellantRemainingLb - a.propellantRemainingLb), 20.0);
-    EXPECT_LT(std::fabs(b.timeS - a.timeS), 2.0);
-    // The trajectories pass by pass (measured 11.6 ft, 2.9 ft/s, 4.2 ft/s, 81 ft): the simulated
-    // commander refines the site with different clicks in each arithmetic (19 and 26 of his),
-    // and each correction re-pitches the LM; the largest rate difference is in the last seconds.
+    EXPECT_LT(std::fabs(b.propellantRemainingLb - a.propellantRemainingLb), 80.0);
+    EXPECT_LT(std::fabs(b.timeS - a.timeS), 7.0);
+    // The trajectories pass by pass (measured 11.1 ft, 2.9 ft/s, 9.4 ft/s, 562 ft at 109 s): the
+    // simulated commander refines the site with different clicks in each arithmetic (30 and 35
+    // of his), and each correction re-pitches the LM; the largest rate difference is in the last
+    // seconds.
     EXPECT_GT(r.trajectory.matched, 100u);
     EXPECT_LT(r.trajectory.maxAltitudeFt, 25.0);
     EXPECT_LT(r.trajectory.maxAltitudeRateFps, 6.0);
-    EXPECT_LT(r.trajectory.maxForwardFps, 8.5);
-    EXPECT_LT(r.trajectory.maxPositionFt, 120.0);
+    EXPECT_LT(r.trajectory.maxForwardFps, 19.0);
+    EXPECT_LT(r.trajectory.maxPositionFt, 1200.0);
     EXPECT_GT(r.trajectory.maxAltitudeFt, 0.0); // two arithmetics, two flights
 }
 

@@ -260,15 +260,15 @@ TEST(Klumpp1968Run, TheCommanderLandsAtThePapersSiteInBothArithmetics) {
         EXPECT_EQ(r.commands(), r.scriptedClicks + r.commanderClicks);
         EXPECT_LE(r.commands(), 60);
         if (std::string(arith) == "fixed") {
-            // Bit-for-bit repeatable: 18 scripted and 19 refinement clicks (the paper: 21).
-            EXPECT_EQ(r.commands(), 37);
-            EXPECT_NE(f.stdoutText.find("LPD commands      37 (clicks made: 18 scripted, 19 by the simulated commander); "
+            // Bit-for-bit repeatable: 18 scripted and 30 refinement clicks (the paper: 21).
+            EXPECT_EQ(r.commands(), 48);
+            EXPECT_NE(f.stdoutText.find("LPD commands      48 (clicks made: 18 scripted, 30 by the simulated commander); "
                                         "the source: 39\n"),
                       std::string::npos);
         } else {
-            // Float: 26 refinement clicks, all taken (before the display showed the cutoff, 33
-            // were made and 7 of them, after it, ignored).
-            EXPECT_EQ(r.commanderClicks, 26);
+            // Float: 35 refinement clicks, all taken (with Luminary's TREDES on the display, and
+            // the frame at GAINAPPR 0, 33 were made and 7 of them, after the cutoff, ignored).
+            EXPECT_EQ(r.commanderClicks, 35);
         }
         const nlohmann::json j = nlohmann::json::parse(f.summaryJson);
         EXPECT_EQ(j["redesignation"]["commands"], r.commands());
