@@ -69,7 +69,8 @@ void Machine::notify(Channel ch) {
 }
 
 void Machine::writeChannel(Channel ch, std::uint16_t value) {
-    invalidateSteals();
+    // Only channel 13 (TIME6 enable: setT6Enable) and channel 14 (the output trains:
+    // settleTrain, startTrain) change a source of steals; those invalidate.
     LMG_ASSERT(ch <= chan::kMaxChannel, static_cast<int>(ch));
     value &= 077777;
     switch (ch) {
@@ -206,7 +207,8 @@ Word Machine::readTimer(Timer t) const {
 }
 
 void Machine::writeTimer(Timer t, Word value) {
-    invalidateSteals();
+    // TIME3-5 steal one cycle a tick whatever their value; TIME6's value counts only while it is
+    // enabled, and then setT6Enable invalidates.
     LMG_ASSERT(!value.negative(), "timers are written with positive counts", value.bits);
     if (t == Timer::Time6) {
         if (t6Enabled_) {
@@ -386,7 +388,8 @@ Word Machine::readCounter(Counter c) const {
 }
 
 void Machine::writeCounter(Counter c, Word value) {
-    invalidateSteals();
+    // The counter values are no source of steals; an output counter's train is (settleTrain and
+    // startTrain invalidate).
     const int ci = static_cast<int>(index(c));
     switch (counterKind(c)) {
     case CounterKind::Output: {
@@ -471,38 +474,52 @@ Mct Machine::computeStealsBefore(Mct t) const {
 }
 
 void Machine::retireSources() {
-    invalidateSteals();
     // A source whose every increment lies before now counts the same at any later time: fold it
-    // into the committed totals.
-    auto spreadDone = [this](const Spread& s) {
+    // into the committed totals. Only the answers for times before now can change, and the one
+    // for now if a zero-length spread at now (it counts from now + 1) is folded in.
+    bool retired = false, retiredAtNow = false;
+    auto spreadDone = [this, &retired, &retiredAtNow](const Spread& s) {
         if (s.to > now_)
             return false;
+        retired = true;
+        retiredAtNow = retiredAtNow || s.from == now_;
         committedSteals_ += static_cast<Mct>(s.n);
         if (s.counter != kNoCounter)
             counterOffset_[static_cast<std::size_t>(s.counter)] += s.sign * s.n;
         return true;
     };
     spreads_.erase(std::remove_if(spreads_.begin(), spreads_.end(), spreadDone), spreads_.end());
-    auto trafficDone = [this](const Traffic& tr) {
+    auto trafficDone = [this, &retired](const Traffic& tr) {
         if (tr.end > now_)
             return false;
+        retired = true;
         const Mct n = trafficCount(tr, tr.end);
         committedSteals_ += n;
         counterOffset_[static_cast<std::size_t>(tr.counter)] += static_cast<std::int64_t>(n & 1);
         return true;
     };
     traffic_.erase(std::remove_if(traffic_.begin(), traffic_.end(), trafficDone), traffic_.end());
+    if (retiredAtNow)
+        invalidateStealsThrough(now_);
+    else if (retired && now_ > 0)
+        invalidateStealsThrough(now_ - 1);
 }
 
-Mct Machine::finishTime(Mct t0, Mct work) const {
+Mct Machine::finishTime(Mct t0, Mct work, Mct stop) const {
     if (work == 0)
         return t0;
-    const Mct c0 = stealsBefore(t0);
+    // The iterates rise monotonically (stealsBefore never decreases) to the least solution from
+    // below: once one passes `stop`, so does the solution.
     Mct t = t0 + work;
+    if (t > stop)
+        return kNever;
+    const Mct c0 = stealsBefore(t0);
     for (;;) {
         const Mct next = t0 + work + (stealsBefore(t) - c0);
         if (next == t)
             return t;
+        if (next > stop)
+            return kNever;
         t = next;
     }
 }
@@ -603,7 +620,7 @@ void Machine::countPulses(Counter c, std::int32_t pulses, Mct from, Mct to) {
         return;
     const int sign = pulses < 0 ? -1 : 1;
     spreads_.push_back({from, to, std::llabs(pulses), sign, static_cast<int>(index(c))});
-    invalidateSteals();
+    invalidateStealsAfter(from); // a spread counts nothing before from + 1
     lastSign_[index(c)] = sign;
     if (spreads_.size() > 64)
         retireSources();
@@ -616,7 +633,7 @@ int Machine::injectCounterTraffic(Counter c, Mct pps, Mct from, Mct until) {
                counterName(c));
     const int id = nextTrafficId_++;
     traffic_.push_back({id, from, std::max(until, from), pps, static_cast<int>(index(c))});
-    invalidateSteals();
+    invalidateStealsAfter(from); // traffic counts nothing before from + 1
     return id;
 }
 
@@ -657,7 +674,7 @@ void Machine::radarWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Rnrad)] = word & 077777;
         spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter}); // SHINC/SHANC
-        invalidateSteals();
+        invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Radarupt));
     });
 }
@@ -666,7 +683,7 @@ void Machine::uplinkWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Inlink)] = word & 077777;
         spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter});
-        invalidateSteals();
+        invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Uprupt));
     });
 }
@@ -709,7 +726,7 @@ void Machine::run(Mct until) {
         processEvents();
         if (inIsr_) {
             const Mct stop = std::min(until, nextEventTime());
-            const Mct tf = finishTime(now_, isrRemaining_);
+            const Mct tf = finishTime(now_, isrRemaining_, stop);
             if (tf <= stop) {
                 isrCycles_ += isrRemaining_;
                 isrRemaining_ = 0;
@@ -756,7 +773,7 @@ void Machine::run(Mct until) {
         if (jaskRemaining_ > 0) {
             // A JASK: interrupt-level work with interrupts enabled, ahead of the foreground.
             const Mct stop = std::min(until, nextEventTime());
-            const Mct tf = finishTime(now_, jaskRemaining_);
+            const Mct tf = finishTime(now_, jaskRemaining_, stop);
             if (tf <= stop) {
                 isrCycles_ += jaskRemaining_;
                 jaskRemaining_ = 0;
@@ -782,8 +799,8 @@ void Machine::run(Mct until) {
             now_ = std::min(until, tEvent);
             continue;
         }
-        const Mct tf = finishTime(now_, fgRemaining_);
         const Mct stop = std::min(until, tEvent);
+        const Mct tf = finishTime(now_, fgRemaining_, stop);
         if (tf <= stop) {
             zeroSegments_ = fgRemaining_ == 0 && tf == now_ ? zeroSegments_ + 1 : 0;
             LMG_ASSERT(zeroSegments_ < 1000000, "the software returns only zero-cost segments",

@@ -208,7 +208,8 @@ class Machine final : public Bus {
     void schedule(Mct at, std::function<void()> apply);
 
     // time advance
-    Mct finishTime(Mct t0, Mct work) const;
+    /// The end of `work` MCT of processor work started at t0, or kNever if it ends after `stop`.
+    Mct finishTime(Mct t0, Mct work, Mct stop) const;
     /// Processor cycles in [t0, t1): the span less the steals in it. Negative when a burst of
     /// simultaneous increments is still being served at t1.
     std::int64_t workBetween(Mct t0, Mct t1) const;
@@ -217,6 +218,19 @@ class Machine final : public Bus {
     /// Every change to a source of steals (timers, clock, TIME6, spreads, traffic, output
     /// trains, retirement) calls this before stealsBefore() is asked again.
     void invalidateSteals() { stealsMemo_[0].t = stealsMemo_[1].t = kNever; }
+    /// A change that leaves stealsBefore(t) as it was for every t <= `at` (a new source whose
+    /// first increment counts from at + 1).
+    void invalidateStealsAfter(Mct at) {
+        for (StealsMemo& m : stealsMemo_)
+            if (m.t != kNever && m.t > at)
+                m.t = kNever;
+    }
+    /// A change that leaves stealsBefore(t) as it was for every t > `at` (retirement).
+    void invalidateStealsThrough(Mct at) {
+        for (StealsMemo& m : stealsMemo_)
+            if (m.t <= at)
+                m.t = kNever;
+    }
     /// Recomputes hardwareNext_ from the timers and the periodic sources.
     void refreshHardwareNext();
     void processEvents();
