@@ -277,9 +277,13 @@ int Executive::jobCount(std::string_view name) const {
 
 void Executive::account(std::string_view name, Mct mct) {
     if (mct == 0) return;
-    auto it = profile_.find(name);
-    if (it == profile_.end()) it = profile_.emplace(std::string(name), 0).first;
-    it->second += mct;
+    auto ix = profileIndex_.find(name);
+    if (ix == profileIndex_.end()) {
+        auto it = profile_.find(name);
+        if (it == profile_.end()) it = profile_.emplace(std::string(name), 0).first;
+        ix = profileIndex_.emplace(std::string(name), &it->second).first;
+    }
+    *ix->second += mct;
 }
 
 agc::ForegroundSegment Executive::foregroundNext() {
