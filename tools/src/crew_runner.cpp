@@ -465,18 +465,25 @@ void Runner::step(const Observation& obs) {
     for (; conditionScanned_ < lines_.size(); ++conditionScanned_)
         if (isCondition(lines_[conditionScanned_].line.trigger))
             conditionLines_.push_back(conditionScanned_);
+    bool disarmedSeen = false;
     for (const std::size_t i : conditionLines_) {
         LineState& l = lines_[i];
+        if (!l.armed) {
+            // Never occurs again (lines are not re-armed) and its last value is never read:
+            // dropped from the list below.
+            disarmedSeen = true;
+            continue;
+        }
         if (sameDisplay && i < judgedLines_ &&
             (l.line.trigger.event == Event::Flash || l.line.trigger.event == Event::Display))
             continue;
-        if (!obs.vehicle && !l.armed)
-            continue; // never occurs again (and its last value is never read)
         const bool now = conditionHolds(l.line.trigger, obs);
         if (now && !l.lastCondition)
             occur(i, t);
         l.lastCondition = now;
     }
+    if (disarmedSeen)
+        std::erase_if(conditionLines_, [this](std::size_t i) { return !lines_[i].armed; });
 
     lastDisplay_ = obs.display;
     haveDisplay_ = true;

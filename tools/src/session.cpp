@@ -36,7 +36,9 @@ void Driver::observe() {
     obs.t = session_.now();
     obs.display = session_.display();
     obs.altitudeFt = snap.altitudeFt;
-    obs.horizontalSpeedFps = std::hypot(snap.forwardVelocityFps, snap.lateralVelocityFps);
+    // Without the snapshot every vehicle field is the default 0 (and hypot(0, 0) is 0).
+    obs.horizontalSpeedFps =
+        vehicle ? std::hypot(snap.forwardVelocityFps, snap.lateralVelocityFps) : 0.0;
     obs.lateralVelocityFps = snap.lateralVelocityFps;
     obs.forwardVelocityFps = snap.forwardVelocityFps;
     obs.siteAheadFt = snap.siteDownrangeFt - snap.lmDownrangeFt;
@@ -109,7 +111,8 @@ RunSummary flyRun(const RunRequest& request, Session& session, std::ostream& out
         request.until ? std::optional<int>(driver.runner().watch(*request.until)) : std::nullopt;
     auto stopped = [&] { return until && driver.runner().watchFired(*until).has_value(); };
     auto drain = [&] {
-        out << transcript.takeNewText();
+        if (const std::string text = transcript.takeNewText(); !text.empty())
+            out << text;
         rows.clear();
         session.takeTelemetry(rows);
         if (!request.telemetryPath.empty()) // formatted only for the file that asks for it
