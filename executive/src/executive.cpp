@@ -277,13 +277,18 @@ int Executive::jobCount(std::string_view name) const {
 
 void Executive::account(std::string_view name, Mct mct) {
     if (mct == 0) return;
-    auto ix = profileIndex_.find(name);
-    if (ix == profileIndex_.end()) {
+    const std::size_t n = name.size();
+    const std::size_t h = n == 0 ? 0
+                                 : n * 31 + static_cast<unsigned char>(name[0]) * 7 +
+                                       static_cast<unsigned char>(name[n > 1 ? 1 : 0]) * 3 +
+                                       static_cast<unsigned char>(name[n - 1]);
+    AccountCache& c = accountCache_[h % accountCache_.size()];
+    if (c.value == nullptr || c.name != name) {
         auto it = profile_.find(name);
         if (it == profile_.end()) it = profile_.emplace(std::string(name), 0).first;
-        ix = profileIndex_.emplace(std::string(name), &it->second).first;
+        c = {it->first, &it->second};
     }
-    *ix->second += mct;
+    *c.value += mct;
 }
 
 agc::ForegroundSegment Executive::foregroundNext() {

@@ -311,7 +311,7 @@ void Coupling::syncCrew(Mct t1) {
     // The machine-side controls (vehicleLeads) change only through the crew entry points, which
     // send their bits at once, and by their releases; releases before the last interval's end
     // have been sent (and applied to crew_ below): with none pending, the bits are those sent.
-    if (cfg_.vehicleLeads && crewSent_ && !crew_.nextTransition())
+    if (cfg_.vehicleLeads && crewSent_ && !crew_.transitionPending())
         return;
     vehicle::CrewControls c = bitsCrew();
     c.update(toVehicle(t0));

@@ -388,6 +388,21 @@ bool Runner::displayUnchanged(const agc::dsky::DisplayState& d) const {
 bool Runner::needsVehicle(std::optional<double> altitudeLowerBoundFt) const {
     if (hover_)
         return true;
+    const VehicleNeeds& needs = vehicleNeeds();
+    if (needs.always)
+        return true;
+    // Some armed ALT < line the bound does not decide as false.
+    return needs.altitude && (!altitudeLowerBoundFt || *altitudeLowerBoundFt < needs.maxAltitudeFt);
+}
+
+bool Runner::readsAltitudeBound() const {
+    if (hover_)
+        return false;
+    const VehicleNeeds& needs = vehicleNeeds();
+    return !needs.always && needs.altitude;
+}
+
+const Runner::VehicleNeeds& Runner::vehicleNeeds() const {
     // The armed lines' needs change only when a line is added or disarmed: judged again then.
     if (needs_.lines != lines_.size() || needs_.disarmed != disarmed_) {
         needs_ = {};
@@ -411,10 +426,7 @@ bool Runner::needsVehicle(std::optional<double> altitudeLowerBoundFt) const {
             }
         }
     }
-    if (needs_.always)
-        return true;
-    // Some armed ALT < line the bound does not decide as false.
-    return needs_.altitude && (!altitudeLowerBoundFt || *altitudeLowerBoundFt < needs_.maxAltitudeFt);
+    return needs_;
 }
 
 bool Runner::idle() const {

@@ -44,11 +44,15 @@ void Aca::update(Mct now) {
 }
 
 std::optional<Mct> Aca::nextTransition() const {
-    std::optional<Mct> t;
+    // A plain flag and value (not an optional updated in the loop): this runs at every interval.
+    bool any = false;
+    Mct t = 0;
     for (const AxisState& a : axes_)
-        if (a.deflection != 0)
-            t = t ? std::min(*t, a.release) : a.release;
-    return t;
+        if (a.deflection != 0) {
+            t = any ? std::min(t, a.release) : a.release;
+            any = true;
+        }
+    return any ? std::optional<Mct>(t) : std::nullopt;
 }
 
 bool Aca::outOfDetent(AcaAxis axis, int sign) const {
@@ -86,10 +90,11 @@ std::optional<Mct> RodSwitch::nextTransition() const {
 
 std::optional<Mct> CrewControls::nextTransition() const {
     const std::optional<Mct> a = aca.nextTransition();
-    const std::optional<Mct> r = rod.nextTransition();
-    if (a && r)
-        return std::min(*a, *r);
-    return a ? a : r;
+    if (!rod.held())
+        return a;
+    return a ? std::min(*a, rod.release()) : rod.release();
 }
+
+bool CrewControls::transitionPending() const { return rod.held() || aca.anyDeflected(); }
 
 } // namespace lmg::vehicle

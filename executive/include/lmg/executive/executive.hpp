@@ -32,7 +32,6 @@
 #include <memory>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -264,13 +263,14 @@ class Executive final : public agc::Software {
     ExecStats stats_;
     bool profiling_ = false;
     std::map<std::string, Mct, std::less<>> profile_;
-    /// profile_'s entries by name in a hash table: account() is called at every job step and
-    /// interrupt, and the ordered map's string comparisons cost more than the work they account.
-    struct NameHash {
-        using is_transparent = void;
-        std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+    /// Recently used profile_ entries, direct-mapped on a few characters of the name and checked
+    /// by the whole name: account() runs at every job step and interrupt, and the ordered map's
+    /// string comparisons cost more than the work they account.
+    struct AccountCache {
+        std::string_view name; //!< the entry's key (stored in profile_)
+        Mct* value = nullptr;
     };
-    std::unordered_map<std::string, Mct*, NameHash, std::equal_to<>> profileIndex_;
+    std::array<AccountCache, 32> accountCache_{};
     void account(std::string_view name, Mct mct);
 
     // executive

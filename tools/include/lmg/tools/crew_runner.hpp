@@ -196,6 +196,9 @@ class Runner {
     /// altitude [ft] (nullopt: none known): a HOVER pilot looks at them, and so does an armed
     /// speed condition or an altitude condition the bound does not already decide as false.
     bool needsVehicle(std::optional<double> altitudeLowerBoundFt) const;
+    /// Whether needsVehicle()'s answer depends on the altitude bound (an armed ALT < condition and
+    /// nothing that needs the vehicle anyway); otherwise the bound need not be computed.
+    bool readsAltitudeBound() const;
 
     /// The last step's time (-1 before the first).
     Cs lastStep() const { return last_; }
@@ -278,6 +281,7 @@ class Runner {
         double maxAltitudeFt = -std::numeric_limits<double>::infinity();
     };
     mutable VehicleNeeds needs_;
+    const VehicleNeeds& vehicleNeeds() const;
 };
 
 } // namespace lmg::tools::crew

@@ -9,6 +9,7 @@
 #include <lmg/vehicle/clock.hpp>
 #include <lmg/vehicle/propulsion.hpp>
 
+#include <algorithm>
 #include <array>
 #include <optional>
 
@@ -48,6 +49,11 @@ class Aca {
     void update(Mct now);
     /// The next time an axis returns to detent (for the physics to break its step there).
     std::optional<Mct> nextTransition() const;
+    /// Some axis is deflected (nextTransition() has a value).
+    bool anyDeflected() const {
+        return std::any_of(axes_.begin(), axes_.end(),
+                           [](const AxisState& a) { return a.deflection != 0; });
+    }
 
     double deflection(AcaAxis axis) const { return axes_[index(axis)].deflection; }
     /// Out of detent in the direction of sign (+1 or -1).
@@ -81,6 +87,9 @@ class RodSwitch {
     bool click(RodDirection d, Mct now);
     void update(Mct now);
     std::optional<Mct> nextTransition() const;
+    bool held() const { return held_; }
+    /// The release time of the click held (meaningful while held()).
+    Mct release() const { return release_; }
     bool upHeld() const { return held_ && dir_ == RodDirection::Up; }
     bool downHeld() const { return held_ && dir_ == RodDirection::Down; }
     /// Clicks made so far in each direction.
@@ -111,6 +120,8 @@ struct CrewControls {
         rod.update(now);
     }
     std::optional<Mct> nextTransition() const;
+    /// nextTransition().has_value(), without building it.
+    bool transitionPending() const;
 };
 
 } // namespace lmg::vehicle
