@@ -474,6 +474,8 @@ Mct Machine::computeStealsBefore(Mct t) const {
 }
 
 void Machine::retireSources() {
+    if (retireNext_ > now_)
+        return; // no spread or traffic has ended yet
     // A source whose every increment lies before now counts the same at any later time: fold it
     // into the committed totals. Only the answers for times before now can change, and the one
     // for now if a zero-length spread at now (it counts from now + 1) is folded in.
@@ -499,6 +501,11 @@ void Machine::retireSources() {
         return true;
     };
     traffic_.erase(std::remove_if(traffic_.begin(), traffic_.end(), trafficDone), traffic_.end());
+    retireNext_ = kNever;
+    for (const Spread& sp : spreads_)
+        retireNext_ = std::min(retireNext_, sp.to);
+    for (const Traffic& tr : traffic_)
+        retireNext_ = std::min(retireNext_, tr.end);
     if (retiredAtNow)
         invalidateStealsThrough(now_);
     else if (retired && now_ > 0)
@@ -551,20 +558,7 @@ void Machine::refreshHardwareNext() {
     hardwareNext_ = t;
 }
 
-Mct Machine::nextEventTime() const {
-    // hardwareNext_ is refreshed whenever a timer or a periodic source is set or has fired.
-    Mct t = hardwareNext_;
-    if (t6Enabled_)
-        t = std::min(t, t6ZoutTime_);
-    if (!events_.empty())
-        t = std::min(t, events_.front().at);
-    return t;
-}
-
-void Machine::processEvents() {
-    // nextEventTime() is the earliest of exactly the sources below: nothing is due before it.
-    if (nextEventTime() > now_)
-        return;
+void Machine::processDueEvents() {
     for (Timer tm : {Timer::Time3, Timer::Time4, Timer::Time5}) {
         TimerCell& c = timers_[timerIndex(tm)];
         while (timerOverflowTime(tm) <= now_) {
@@ -620,6 +614,7 @@ void Machine::countPulses(Counter c, std::int32_t pulses, Mct from, Mct to) {
         return;
     const int sign = pulses < 0 ? -1 : 1;
     spreads_.push_back({from, to, std::llabs(pulses), sign, static_cast<int>(index(c))});
+    retireNext_ = std::min(retireNext_, to);
     invalidateStealsAfter(from); // a spread counts nothing before from + 1
     lastSign_[index(c)] = sign;
     if (spreads_.size() > 64)
@@ -633,6 +628,7 @@ int Machine::injectCounterTraffic(Counter c, Mct pps, Mct from, Mct until) {
                counterName(c));
     const int id = nextTrafficId_++;
     traffic_.push_back({id, from, std::max(until, from), pps, static_cast<int>(index(c))});
+    retireNext_ = std::min(retireNext_, traffic_.back().end);
     invalidateStealsAfter(from); // traffic counts nothing before from + 1
     return id;
 }
@@ -640,8 +636,10 @@ int Machine::injectCounterTraffic(Counter c, Mct pps, Mct from, Mct until) {
 void Machine::stopCounterTraffic(int id, Mct at) {
     invalidateSteals();
     for (Traffic& tr : traffic_)
-        if (tr.id == id)
+        if (tr.id == id) {
             tr.end = std::max(tr.start, std::min(tr.end, std::max(at, now_)));
+            retireNext_ = std::min(retireNext_, tr.end);
+        }
 }
 
 void Machine::setInputBits(Channel ch, std::uint16_t mask, std::uint16_t bits, Mct at) {
@@ -674,6 +672,7 @@ void Machine::radarWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Rnrad)] = word & 077777;
         spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter}); // SHINC/SHANC
+        retireNext_ = std::min(retireNext_, now_);
         invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Radarupt));
     });
@@ -683,6 +682,7 @@ void Machine::uplinkWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Inlink)] = word & 077777;
         spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter});
+        retireNext_ = std::min(retireNext_, now_);
         invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Uprupt));
     });

@@ -128,8 +128,17 @@ class SimSession final : public Session {
         // |r_MF| = |r_I| (a rotation), so the height above the highest terrain point, less a
         // metre for the rounding of the two norms, is below altitudeAboveTerrain().
         const auto& w = sim_.world();
-        return (vehicle::norm(w.state().r_I) - w.site().config().radius -
-                w.site().terrain().maxHeight() - 1.0) / kFt;
+        // A function of r_I alone, which changes at the vehicle's steps (every few
+        // centiseconds): kept with the r_I it was computed from.
+        const vehicle::Vec3& r = w.state().r_I;
+        if (!(r.x == boundR_.x && r.y == boundR_.y && r.z == boundR_.z) || !boundValid_) {
+            boundR_ = r;
+            boundValid_ = true;
+            boundFt_ = (vehicle::norm(r) - w.site().config().radius -
+                        w.site().terrain().maxHeight() - 1.0) /
+                       kFt;
+        }
+        return boundFt_;
     }
     std::uint64_t guidancePasses() const override { return passes_; }
     void takeTelemetry(std::vector<TelemetryRow>& out) override {
@@ -326,6 +335,9 @@ class SimSession final : public Session {
     std::optional<TouchdownSummary> touchdown_;
     crew::Cs touchdownCs_ = 0;
     std::optional<RunResult> result_;
+    mutable vehicle::Vec3 boundR_{};  //!< altitudeLowerBoundFt's r_I
+    mutable double boundFt_ = 0;      //!< and its answer
+    mutable bool boundValid_ = false;
 };
 
 } // namespace

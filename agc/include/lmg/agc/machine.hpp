@@ -25,6 +25,7 @@
 #include <lmg/agc/time.hpp>
 #include <lmg/fixedpoint/word.hpp>
 
+#include <algorithm>
 #include <array>
 #include <bitset>
 #include <cstdint>
@@ -213,7 +214,15 @@ class Machine final : public Bus {
     /// Processor cycles in [t0, t1): the span less the steals in it. Negative when a burst of
     /// simultaneous increments is still being served at t1.
     std::int64_t workBetween(Mct t0, Mct t1) const;
-    Mct nextEventTime() const;
+    Mct nextEventTime() const {
+        // hardwareNext_ is refreshed whenever a timer or a periodic source is set or has fired.
+        Mct t = hardwareNext_;
+        if (t6Enabled_)
+            t = std::min(t, t6ZoutTime_);
+        if (!events_.empty())
+            t = std::min(t, events_.front().at);
+        return t;
+    }
     Mct computeStealsBefore(Mct t) const;
     /// Every change to a source of steals (timers, clock, TIME6, spreads, traffic, output
     /// trains, retirement) calls this before stealsBefore() is asked again.
@@ -233,7 +242,13 @@ class Machine final : public Bus {
     }
     /// Recomputes hardwareNext_ from the timers and the periodic sources.
     void refreshHardwareNext();
-    void processEvents();
+    void processEvents() {
+        // nextEventTime() is the earliest of exactly the sources processDueEvents() looks at:
+        // nothing is due before it (checked inline: most calls find nothing due).
+        if (nextEventTime() <= now_)
+            processDueEvents();
+    }
+    void processDueEvents();
     void retireSources();
 
     // timers
@@ -281,6 +296,7 @@ class Machine final : public Bus {
     int nextTrafficId_ = 1;
     std::array<OutputTrain, kCounterCount> trains_{};
     Mct committedSteals_ = 0;
+    Mct retireNext_ = kNever; //!< the earliest end of a spread or traffic (retireSources)
     struct StealsMemo {
         Mct t = kNever;
         Mct steals = 0;
