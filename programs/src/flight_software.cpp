@@ -781,7 +781,9 @@ std::array<std::int32_t, 3> FlightSoftware<A>::desiredCdu(Mct now) {
         l.dapStarted = true;
         l.dapTicks = ticks;
     }
-    const bool attHold = (l.m.readChannel(031) & Word::oct(010000).bits) == 0;
+    // Channel 31 is read only when a DAP cycle is due (most calls come between cycles).
+    const bool attHold =
+        l.dapTicks < ticks && (l.m.readChannel(031) & Word::oct(010000).bits) == 0;
     for (; l.dapTicks < ticks; ++l.dapTicks) {
         for (std::size_t i = 0; i < 3; ++i) {
             if (attHold) {

@@ -386,7 +386,7 @@ bool Runner::displayUnchanged(const agc::dsky::DisplayState& d) const {
 }
 
 bool Runner::needsVehicle(std::optional<double> altitudeLowerBoundFt) const {
-    if (hover_)
+    if (hoverLooksNext())
         return true;
     const VehicleNeeds& needs = vehicleNeeds();
     if (needs.always)
@@ -395,8 +395,14 @@ bool Runner::needsVehicle(std::optional<double> altitudeLowerBoundFt) const {
     return needs.altitude && (!altitudeLowerBoundFt || *altitudeLowerBoundFt < needs.maxAltitudeFt);
 }
 
+bool Runner::hoverLooksNext() const {
+    // runHover reads the vehicle only at its looks (every kHoverLook); the next step is at
+    // last_ + 1.
+    return hover_ && last_ + 1 >= hoverNext_;
+}
+
 bool Runner::readsAltitudeBound() const {
-    if (hover_)
+    if (hoverLooksNext())
         return false;
     const VehicleNeeds& needs = vehicleNeeds();
     return !needs.always && needs.altitude;

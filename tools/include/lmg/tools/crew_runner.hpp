@@ -193,7 +193,7 @@ class Runner {
     int otherLpdClicks() const { return otherLpdClicks_; }
 
     /// Whether the next step reads the observation's vehicle fields, given a lower bound on the
-    /// altitude [ft] (nullopt: none known): a HOVER pilot looks at them, and so does an armed
+    /// altitude [ft] (nullopt: none known): a HOVER pilot's look reads them, and so does an armed
     /// speed condition or an altitude condition the bound does not already decide as false.
     bool needsVehicle(std::optional<double> altitudeLowerBoundFt) const;
     /// Whether needsVehicle()'s answer depends on the altitude bound (an armed ALT < condition and
@@ -282,6 +282,8 @@ class Runner {
     };
     mutable VehicleNeeds needs_;
     const VehicleNeeds& vehicleNeeds() const;
+    /// The HOVER pilot looks at the vehicle in the next step.
+    bool hoverLooksNext() const;
 };
 
 } // namespace lmg::tools::crew
