@@ -329,6 +329,7 @@ void Machine::settleTrain(int c) {
     const std::int64_t now = total - tr.emitted;
     tr.emitted = total;
     tr.stolenBefore += static_cast<Mct>(std::llabs(now));
+    trainsStolen_ += static_cast<Mct>(std::llabs(now));
     tr.value -= now;
     tr.start = now_;
     if (tr.value == 0)
@@ -462,9 +463,9 @@ Mct Machine::computeStealsBefore(Mct t) const {
         s += static_cast<Mct>(spreadCount(sp, t));
     for (const Traffic& tr : traffic_)
         s += trafficCount(tr, t);
-    for (std::size_t c = index(Counter::Thrust); c < kCounterCount; ++c) { // the DINC outputs
+    s += trainsStolen_; // the DINC outputs' settled trains
+    for (std::size_t c = index(Counter::Thrust); c < kCounterCount; ++c) {
         const OutputTrain& tr = trains_[c];
-        s += tr.stolenBefore;
         if (tr.running && t > tr.start) {
             s += std::min<Mct>(static_cast<Mct>(std::llabs(tr.value)),
                                pulsesBy(tr.start, t - 1, kOutputPulseRate));

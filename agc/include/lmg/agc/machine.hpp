@@ -296,6 +296,7 @@ class Machine final : public Bus {
     int nextTrafficId_ = 1;
     std::array<OutputTrain, kCounterCount> trains_{};
     Mct committedSteals_ = 0;
+    Mct trainsStolen_ = 0; //!< the sum of trains_[].stolenBefore
     Mct retireNext_ = kNever; //!< the earliest end of a spread or traffic (retireSources)
     struct StealsMemo {
         Mct t = kNever;
