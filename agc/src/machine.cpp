@@ -474,9 +474,7 @@ Mct Machine::computeStealsBefore(Mct t) const {
     return s;
 }
 
-void Machine::retireSources() {
-    if (retireNext_ > now_)
-        return; // no spread or traffic has ended yet
+void Machine::retireEnded() {
     // A source whose every increment lies before now counts the same at any later time: fold it
     // into the committed totals. Only the answers for times before now can change, and the one
     // for now if a zero-length spread at now (it counts from now + 1) is folded in.

@@ -116,6 +116,10 @@ struct FlightSoftware<A>::Impl final : LgcServices {
     // The DAP's desired attitude (T5RUPT every 100 ms adds DELCDU).
     std::uint64_t dapTicks = 0;
     bool dapStarted = false;
+    /// desiredCdu's last answer: rewritten only when it changes, and returned from here, so that
+    /// the return value is not read back from stores just made (store-forwarding stalls at
+    /// every interval).
+    std::array<std::int32_t, 3> desiredOut{};
 
     struct RadarRead {
         bool active = false;
@@ -796,7 +800,12 @@ std::array<std::int32_t, 3> FlightSoftware<A>::desiredCdu(Mct now) {
             }
         }
     }
-    return {att.cdud[0].bits & 077777, att.cdud[1].bits & 077777, att.cdud[2].bits & 077777};
+    for (std::size_t i = 0; i < 3; ++i) {
+        const std::int32_t v = att.cdud[i].bits & 077777;
+        if (l.desiredOut[i] != v)
+            l.desiredOut[i] = v;
+    }
+    return l.desiredOut;
 }
 
 template class FlightSoftware<AgcArith>;

@@ -249,7 +249,11 @@ class Machine final : public Bus {
             processDueEvents();
     }
     void processDueEvents();
-    void retireSources();
+    void retireSources() {
+        if (retireNext_ <= now_) // else no spread or traffic has ended yet
+            retireEnded();
+    }
+    void retireEnded();
 
     // timers
     Mct timerTicks(Timer t, Mct at) const;
