@@ -285,6 +285,16 @@ void Machine::writeClock(std::uint32_t cs) {
 
 // ---- counters -----------------------------------------------------------------------------------
 
+Machine::Spread Machine::makeSpread(Mct from, Mct to, std::int64_t n, int sign, int counter) {
+    Spread s{from, to, n, sign, counter};
+    const Mct len = to - from;
+    if (len >= 2) {
+        s.lenMagic = ~Mct{0} / len + 1;
+        s.maxNum = ~Mct{0} / len;
+    }
+    return s;
+}
+
 std::int64_t Machine::spreadCount(const Spread& s, Mct before) const {
     if (before <= s.from)
         return 0;
@@ -292,8 +302,19 @@ std::int64_t Machine::spreadCount(const Spread& s, Mct before) const {
     const Mct x = before - s.from;
     if (len == 0 || x >= len)
         return s.n;
+    // Here 0 < x < len, so len >= 2. floor(a / len) = floor(a * m / 2^64) with m = ceil(2^64 /
+    // len) = 2^64 / len + e (0 <= e < 1): the excess a e / 2^64 is below 1 / len, too little to
+    // reach the next integer, whenever a <= (2^64 - 1) / len.
     const Mct n = static_cast<Mct>(s.n);
-    return static_cast<std::int64_t>(std::min<Mct>(n, (x * n + len - 1) / len));
+    const Mct a = x * n + len - 1;
+    Mct q;
+    if (a <= s.maxNum) {
+        __extension__ using U128 = unsigned __int128;
+        q = static_cast<Mct>((static_cast<U128>(a) * s.lenMagic) >> 64);
+    } else {
+        q = a / len;
+    }
+    return static_cast<std::int64_t>(std::min<Mct>(n, q));
 }
 
 Mct Machine::trafficCount(const Traffic& tr, Mct before) {
@@ -612,7 +633,7 @@ void Machine::countPulses(Counter c, std::int32_t pulses, Mct from, Mct to) {
     if (pulses == 0)
         return;
     const int sign = pulses < 0 ? -1 : 1;
-    spreads_.push_back({from, to, std::llabs(pulses), sign, static_cast<int>(index(c))});
+    spreads_.push_back(makeSpread(from, to, std::llabs(pulses), sign, static_cast<int>(index(c))));
     retireNext_ = std::min(retireNext_, to);
     invalidateStealsAfter(from); // a spread counts nothing before from + 1
     lastSign_[index(c)] = sign;
@@ -670,7 +691,7 @@ void Machine::navKeys(std::uint16_t bits, Mct at) {
 void Machine::radarWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Rnrad)] = word & 077777;
-        spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter}); // SHINC/SHANC
+        spreads_.push_back(makeSpread(now_, now_, kSerialWordShifts, 1, kNoCounter)); // SHINC/SHANC
         retireNext_ = std::min(retireNext_, now_);
         invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Radarupt));
@@ -680,7 +701,7 @@ void Machine::radarWord(std::uint16_t word, Mct at) {
 void Machine::uplinkWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Inlink)] = word & 077777;
-        spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter});
+        spreads_.push_back(makeSpread(now_, now_, kSerialWordShifts, 1, kNoCounter));
         retireNext_ = std::min(retireNext_, now_);
         invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Uprupt));

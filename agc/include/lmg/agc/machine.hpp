@@ -184,7 +184,12 @@ class Machine final : public Bus {
         std::int64_t n; //!< pulses, > 0
         int sign;       //!< +1 or -1
         int counter;    //!< target counter index
+        /// Division by the length without a divide (spreadCount): ceil(2^64 / len) for len >= 2,
+        /// exact for numerators up to maxNum (floor((2^64 - 1) / len)).
+        Mct lenMagic = 0;
+        Mct maxNum = 0;
     };
+    static Spread makeSpread(Mct from, Mct to, std::int64_t n, int sign, int counter);
     struct Traffic {
         int id;
         Mct start, end, pps;
