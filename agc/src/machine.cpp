@@ -579,14 +579,18 @@ void Machine::refreshHardwareNext() {
 }
 
 void Machine::processDueEvents() {
-    for (Timer tm : {Timer::Time3, Timer::Time4, Timer::Time5}) {
-        TimerCell& c = timers_[timerIndex(tm)];
-        while (timerOverflowTime(tm) <= now_) {
-            const Interrupt which = tm == Timer::Time3
-                                        ? Interrupt::T3
-                                        : (tm == Timer::Time4 ? Interrupt::T4 : Interrupt::T5);
-            pending_.set(index(which));
-            c.nextOverflowTick += kTimerCycle;
+    // hardwareNext_ is the earliest timer overflow and periodic request: when it is later, only
+    // TIME6 and the event queue can be due.
+    if (hardwareNext_ <= now_) {
+        for (Timer tm : {Timer::Time3, Timer::Time4, Timer::Time5}) {
+            TimerCell& c = timers_[timerIndex(tm)];
+            while (timerOverflowTime(tm) <= now_) {
+                const Interrupt which =
+                    tm == Timer::Time3 ? Interrupt::T3
+                                       : (tm == Timer::Time4 ? Interrupt::T4 : Interrupt::T5);
+                pending_.set(index(which));
+                c.nextOverflowTick += kTimerCycle;
+            }
         }
     }
     if (t6Enabled_ && t6ZoutTime_ <= now_) {
@@ -601,13 +605,15 @@ void Machine::processDueEvents() {
             static_cast<std::uint16_t>(channels_[chan::kChan13] & ~ch13::kEnableT6);
         notify(chan::kChan13);
     }
-    for (std::size_t i = 0; i < kInterruptCount; ++i) {
-        while (periodic_[i] != 0 && periodicNext_[i] <= now_) {
-            pending_.set(i);
-            periodicNext_[i] += periodic_[i];
+    if (hardwareNext_ <= now_) { // again: the channel 13 observers may have set a source
+        for (std::size_t i = 0; i < kInterruptCount; ++i) {
+            while (periodic_[i] != 0 && periodicNext_[i] <= now_) {
+                pending_.set(i);
+                periodicNext_[i] += periodic_[i];
+            }
         }
+        refreshHardwareNext();
     }
-    refreshHardwareNext();
     auto later = [](const Event& a, const Event& b) { return eventLater(a, b); };
     while (!events_.empty() && events_.front().at <= now_) {
         std::pop_heap(events_.begin(), events_.end(), later);

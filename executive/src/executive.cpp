@@ -291,6 +291,16 @@ void Executive::account(std::string_view name, Mct mct) {
     *c.value += mct;
 }
 
+void Executive::account(Mct*& slot, std::string_view name, Mct mct) {
+    if (mct == 0) return;
+    if (slot == nullptr) {
+        auto it = profile_.find(name);
+        if (it == profile_.end()) it = profile_.emplace(std::string(name), 0).first;
+        slot = &it->second;
+    }
+    *slot += mct;
+}
+
 agc::ForegroundSegment Executive::foregroundNext() {
     if (restartRequested_) {
         const Mct r = performRestart(restartKind_);
@@ -325,7 +335,7 @@ agc::ForegroundSegment Executive::foregroundNext() {
             pre += cost::kDummyJob;
             emit(EventKind::Idle, {}, {}, 0, 0);
         }
-        if (profiling_) account("EXEC", pre);
+        if (profiling_) account(execAccount_, "EXEC", pre);
         if (pre > 0)
             return {pre, true, false};
         return {0, false, true};
@@ -342,7 +352,7 @@ agc::ForegroundSegment Executive::foregroundNext() {
     const Step s = c.job->step(*this);
     inStep_ = false;
     if (profiling_) {
-        account("EXEC", pre);
+        account(execAccount_, "EXEC", pre);
         account(c.job->name(), s.cost + callCost_);
     }
     if (restartRequested_) {
@@ -409,11 +419,11 @@ Mct Executive::interruptBegin(Interrupt which) {
     switch (which) {
     case Interrupt::T3:
         t3_ = T3State::Task;
-        if (profiling_) account("T3RUPT", cost::kRupt + cost::kLeadIn + cost::kT3Dispatch);
+        if (profiling_) account(t3Account_, "T3RUPT", cost::kRupt + cost::kLeadIn + cost::kT3Dispatch);
         return cost::kRupt + cost::kLeadIn + cost::kT3Dispatch + dispatchTask();
     case Interrupt::T4: {
         const Mct c = t4Rupt();
-        if (profiling_) account("T4RUPT", c);
+        if (profiling_) account(t4Account_, "T4RUPT", c);
         return c;
     }
     default: {
@@ -421,7 +431,7 @@ Mct Executive::interruptBegin(Interrupt which) {
         const InterruptBody& body = handlers_[agc::index(which)];
         if (body)
             c += body(*this);
-        if (profiling_) account(agc::interruptName(which), c + callCost_);
+        if (profiling_) account(interruptAccount_[agc::index(which)], agc::interruptName(which), c + callCost_);
         return c + callCost_;
     }
     }
@@ -438,7 +448,7 @@ agc::InterruptChunk Executive::interruptContinue(Interrupt which) {
         agc::InterruptChunk done;
         done.done = true;
         done.jask = jask_;
-        if (profiling_) account(agc::interruptName(which), jask_);
+        if (profiling_) account(interruptAccount_[agc::index(which)], agc::interruptName(which), jask_);
         jask_ = 0;
         // BAILOUT under interrupt: WHIMPER RESUMEs into ENEMA with interrupts inhibited.
         done.abandonForeground = restartRequested_;
@@ -468,12 +478,12 @@ agc::InterruptChunk Executive::interruptContinue(Interrupt which) {
         if (ruptagn_) {
             // TASKOVER with RUPTAGN = +1: the next task was due too; dispatch it now.
             const Mct over = callCost_ + cost::kTaskOver + 7 + cost::kT3Dispatch;
-            if (profiling_) account("T3RUPT", over);
+            if (profiling_) account(t3Account_, "T3RUPT", over);
             const Mct c = over + dispatchTask();
             return {false, c, false};
         }
         t3_ = T3State::Resume;
-        if (profiling_) account("T3RUPT", callCost_ + cost::kTaskOver + cost::kResume);
+        if (profiling_) account(t3Account_, "T3RUPT", callCost_ + cost::kTaskOver + cost::kResume);
         return {false, callCost_ + cost::kTaskOver + cost::kResume, false};
     }
     t3_ = T3State::Idle;
@@ -554,7 +564,7 @@ Mct Executive::dispatchTask() {
     }
     if (s.killed) {
         t3Step_ = TaskStep::taskOver(2); // NULLTASK: TC TASKOVER
-        if (profiling_) account("T3RUPT", t3Step_.cost);
+        if (profiling_) account(t3Account_, "T3RUPT", t3Step_.cost);
         return t3Step_.cost;
     }
     t3Task_ = std::move(s.task);

@@ -272,6 +272,13 @@ class Executive final : public agc::Software {
     };
     std::array<AccountCache, 32> accountCache_{};
     void account(std::string_view name, Mct mct);
+    /// The same for a name that never changes at a call site: its entry is looked up once (on
+    /// the first nonzero charge, as account() would create it) and kept in `slot`.
+    void account(Mct*& slot, std::string_view name, Mct mct);
+    Mct* execAccount_ = nullptr;   //!< "EXEC"
+    Mct* t3Account_ = nullptr;     //!< "T3RUPT"
+    Mct* t4Account_ = nullptr;     //!< "T4RUPT"
+    std::array<Mct*, agc::kInterruptCount> interruptAccount_{}; //!< interruptName(i)
 
     // executive
     std::array<CoreSet, kCoreSets> cores_;
