@@ -385,7 +385,7 @@ bool Runner::displayUnchanged(const agc::dsky::DisplayState& d) const {
     return std::memcmp(&d, &lastDisplay_, sizeof d) == 0;
 }
 
-bool Runner::needsVehicle(std::optional<double> altitudeLowerBoundFt) const {
+bool Runner::needsVehicle(const std::optional<double>& altitudeLowerBoundFt) const {
     if (hoverLooksNext())
         return true;
     const VehicleNeeds& needs = vehicleNeeds();

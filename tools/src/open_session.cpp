@@ -124,7 +124,7 @@ class SimSession final : public Session {
         return s;
     }
     crew::Cs agcCs() const override { return static_cast<crew::Cs>(sim_.machine().clockCs()); }
-    std::optional<double> altitudeLowerBoundFt() const override {
+    bool altitudeLowerBoundFt(double& ft) const override {
         // |r_MF| = |r_I| (a rotation), so the height above the highest terrain point, less a
         // metre for the rounding of the two norms, is below altitudeAboveTerrain().
         const auto& w = sim_.world();
@@ -138,7 +138,8 @@ class SimSession final : public Session {
                         w.site().terrain().maxHeight() - 1.0) /
                        kFt;
         }
-        return boundFt_;
+        ft = boundFt_;
+        return true;
     }
     std::uint64_t guidancePasses() const override { return passes_; }
     void takeTelemetry(std::vector<TelemetryRow>& out) override {

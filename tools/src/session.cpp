@@ -21,9 +21,11 @@ void Driver::observe() {
     // The vehicle snapshot only when something reads it: an event's summary entry (its
     // altitude), or the runner's conditions and pilots (Runner::needsVehicle, which an altitude
     // bound often answers without it).
-    const std::optional<double> altBound = fresh_.empty() && runner_.readsAltitudeBound()
-                                               ? session_.altitudeLowerBoundFt()
-                                               : std::nullopt;
+    double boundFt = 0;
+    const std::optional<double> altBound =
+        fresh_.empty() && runner_.readsAltitudeBound() && session_.altitudeLowerBoundFt(boundFt)
+            ? std::optional<double>(boundFt)
+            : std::nullopt;
     const bool vehicle = !fresh_.empty() || runner_.needsVehicle(altBound);
     const VehicleSnapshot snap = vehicle ? session_.snapshot() : VehicleSnapshot{};
     for (const crew::RunEvent& e : fresh_) {

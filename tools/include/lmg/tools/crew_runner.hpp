@@ -195,7 +195,7 @@ class Runner {
     /// Whether the next step reads the observation's vehicle fields, given a lower bound on the
     /// altitude [ft] (nullopt: none known): a HOVER pilot's look reads them, and so does an armed
     /// speed condition or an altitude condition the bound does not already decide as false.
-    bool needsVehicle(std::optional<double> altitudeLowerBoundFt) const;
+    bool needsVehicle(const std::optional<double>& altitudeLowerBoundFt) const;
     /// Whether needsVehicle()'s answer depends on the altitude bound (an armed ALT < condition and
     /// nothing that needs the vehicle anyway); otherwise the bound need not be computed.
     bool readsAltitudeBound() const;

@@ -79,10 +79,15 @@ class Session : public crew::ActionSink {
     virtual VehicleSnapshot snapshot() const = 0;
     /// snapshot().agcCs alone (cheaper for a session that can read the clock directly).
     virtual crew::Cs agcCs() const { return snapshot().agcCs; }
-    /// A lower bound on snapshot().altitudeFt that costs much less than the snapshot, or nullopt
-    /// if the session has none (the Driver then takes the snapshot whenever the runner may read
-    /// the altitude).
-    virtual std::optional<double> altitudeLowerBoundFt() const { return std::nullopt; }
+    /// A lower bound on snapshot().altitudeFt that costs much less than the snapshot, in `ft`;
+    /// false if the session has none (the Driver then takes the snapshot whenever the runner may
+    /// read the altitude). (An out parameter, not an optional: returned in registers, the
+    /// optional is read back from the bytes just stored, a store-forwarding stall at every
+    /// centisecond.)
+    virtual bool altitudeLowerBoundFt(double& ft) const {
+        (void)ft;
+        return false;
+    }
     /// Guidance passes completed so far (SERVICER passes that ran the guidance equations).
     virtual std::uint64_t guidancePasses() const = 0;
     /// Moves the telemetry rows of the guidance passes since the last call to `out` (appends).
