@@ -115,7 +115,13 @@ void Simulation::runUntil(Mct t) {
         if (now() >= t)
             break;
         // Intervals end on the step grid from MCT 0, and where an action is due.
-        Mct end = std::min((now() / step + 1) * step, t);
+        // (The next grid point is kept: a divide by the step at every interval otherwise.)
+        const Mct n = now();
+        if (step != gridStep_ || !(n < gridNext_ && n + step >= gridNext_)) {
+            gridStep_ = step;
+            gridNext_ = (n / step + 1) * step;
+        }
+        Mct end = std::min(gridNext_, t);
         if (!actions_.empty())
             end = std::min(end, actions_.front().at);
         coupling_.advance(end);

@@ -19,8 +19,15 @@ Vec3 attitudeAcceleration(const AttitudeControlConfig& cfg, const AttitudeComman
         const Vec3 e = attitudeError(q_IB, cmd.target_IB);
         for (int i = 0; i < 3; ++i) {
             const double a = std::abs(e[i]);
-            const double braking = std::sqrt(2.0 * cfg.brakingFraction * cfg.maxAccel[i] * a);
-            const double mag = std::min({cfg.maxRate[i], cfg.attitudeGain * a, braking});
+            const double x = 2.0 * cfg.brakingFraction * cfg.maxAccel[i] * a;
+            // The braking curve sqrt(x) matters only when it is below the other two limits; when
+            // x clearly exceeds their square (a 1e-12 margin, far above the rounding of the
+            // product and of the root) the root is above them and the minimum is theirs: the
+            // same value without the square root.
+            const double m0 = std::min(cfg.maxRate[i], cfg.attitudeGain * a);
+            const double mag = x >= m0 * m0 * (1.0 + 1e-12)
+                                   ? m0
+                                   : std::min({cfg.maxRate[i], cfg.attitudeGain * a, std::sqrt(x)});
             wStar[i] = std::copysign(mag, e[i]);
         }
     }

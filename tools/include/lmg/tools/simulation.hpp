@@ -96,6 +96,8 @@ class Simulation {
     std::vector<Action> actions_; //!< min-heap on (at, seq)
     std::uint64_t seq_ = 0;
     std::vector<std::function<void(Simulation&)>> hooks_;
+    Mct gridNext_ = 0; //!< runUntil's next step-grid point: (now / step + 1) * step for its now
+    Mct gridStep_ = 0; //!< and the step it was computed with
     std::unique_ptr<programs::Lgc> lgc_; //!< last: it is uninstalled before the executive goes
 };
 
