@@ -69,7 +69,8 @@ void Machine::notify(Channel ch) {
 }
 
 void Machine::writeChannel(Channel ch, std::uint16_t value) {
-    invalidateSteals();
+    // Only channel 13 (TIME6 enable: setT6Enable) and channel 14 (the output trains:
+    // settleTrain, startTrain) change a source of steals; those invalidate.
     LMG_ASSERT(ch <= chan::kMaxChannel, static_cast<int>(ch));
     value &= 077777;
     switch (ch) {
@@ -206,7 +207,8 @@ Word Machine::readTimer(Timer t) const {
 }
 
 void Machine::writeTimer(Timer t, Word value) {
-    invalidateSteals();
+    // TIME3-5 steal one cycle a tick whatever their value; TIME6's value counts only while it is
+    // enabled, and then setT6Enable invalidates.
     LMG_ASSERT(!value.negative(), "timers are written with positive counts", value.bits);
     if (t == Timer::Time6) {
         if (t6Enabled_) {
@@ -283,6 +285,16 @@ void Machine::writeClock(std::uint32_t cs) {
 
 // ---- counters -----------------------------------------------------------------------------------
 
+Machine::Spread Machine::makeSpread(Mct from, Mct to, std::int64_t n, int sign, int counter) {
+    Spread s{from, to, n, sign, counter};
+    const Mct len = to - from;
+    if (len >= 2) {
+        s.lenMagic = ~Mct{0} / len + 1;
+        s.maxNum = ~Mct{0} / len;
+    }
+    return s;
+}
+
 std::int64_t Machine::spreadCount(const Spread& s, Mct before) const {
     if (before <= s.from)
         return 0;
@@ -290,8 +302,19 @@ std::int64_t Machine::spreadCount(const Spread& s, Mct before) const {
     const Mct x = before - s.from;
     if (len == 0 || x >= len)
         return s.n;
+    // Here 0 < x < len, so len >= 2. floor(a / len) = floor(a * m / 2^64) with m = ceil(2^64 /
+    // len) = 2^64 / len + e (0 <= e < 1): the excess a e / 2^64 is below 1 / len, too little to
+    // reach the next integer, whenever a <= (2^64 - 1) / len.
     const Mct n = static_cast<Mct>(s.n);
-    return static_cast<std::int64_t>(std::min<Mct>(n, (x * n + len - 1) / len));
+    const Mct a = x * n + len - 1;
+    Mct q;
+    if (a <= s.maxNum) {
+        __extension__ using U128 = unsigned __int128;
+        q = static_cast<Mct>((static_cast<U128>(a) * s.lenMagic) >> 64);
+    } else {
+        q = a / len;
+    }
+    return static_cast<std::int64_t>(std::min<Mct>(n, q));
 }
 
 Mct Machine::trafficCount(const Traffic& tr, Mct before) {
@@ -327,6 +350,7 @@ void Machine::settleTrain(int c) {
     const std::int64_t now = total - tr.emitted;
     tr.emitted = total;
     tr.stolenBefore += static_cast<Mct>(std::llabs(now));
+    trainsStolen_ += static_cast<Mct>(std::llabs(now));
     tr.value -= now;
     tr.start = now_;
     if (tr.value == 0)
@@ -386,7 +410,8 @@ Word Machine::readCounter(Counter c) const {
 }
 
 void Machine::writeCounter(Counter c, Word value) {
-    invalidateSteals();
+    // The counter values are no source of steals; an output counter's train is (settleTrain and
+    // startTrain invalidate).
     const int ci = static_cast<int>(index(c));
     switch (counterKind(c)) {
     case CounterKind::Output: {
@@ -459,9 +484,9 @@ Mct Machine::computeStealsBefore(Mct t) const {
         s += static_cast<Mct>(spreadCount(sp, t));
     for (const Traffic& tr : traffic_)
         s += trafficCount(tr, t);
-    for (std::size_t c = index(Counter::Thrust); c < kCounterCount; ++c) { // the DINC outputs
+    s += trainsStolen_; // the DINC outputs' settled trains
+    for (std::size_t c = index(Counter::Thrust); c < kCounterCount; ++c) {
         const OutputTrain& tr = trains_[c];
-        s += tr.stolenBefore;
         if (tr.running && t > tr.start) {
             s += std::min<Mct>(static_cast<Mct>(std::llabs(tr.value)),
                                pulsesBy(tr.start, t - 1, kOutputPulseRate));
@@ -470,39 +495,58 @@ Mct Machine::computeStealsBefore(Mct t) const {
     return s;
 }
 
-void Machine::retireSources() {
-    invalidateSteals();
+void Machine::retireEnded() {
     // A source whose every increment lies before now counts the same at any later time: fold it
-    // into the committed totals.
-    auto spreadDone = [this](const Spread& s) {
+    // into the committed totals. Only the answers for times before now can change, and the one
+    // for now if a zero-length spread at now (it counts from now + 1) is folded in.
+    bool retired = false, retiredAtNow = false;
+    auto spreadDone = [this, &retired, &retiredAtNow](const Spread& s) {
         if (s.to > now_)
             return false;
+        retired = true;
+        retiredAtNow = retiredAtNow || s.from == now_;
         committedSteals_ += static_cast<Mct>(s.n);
         if (s.counter != kNoCounter)
             counterOffset_[static_cast<std::size_t>(s.counter)] += s.sign * s.n;
         return true;
     };
     spreads_.erase(std::remove_if(spreads_.begin(), spreads_.end(), spreadDone), spreads_.end());
-    auto trafficDone = [this](const Traffic& tr) {
+    auto trafficDone = [this, &retired](const Traffic& tr) {
         if (tr.end > now_)
             return false;
+        retired = true;
         const Mct n = trafficCount(tr, tr.end);
         committedSteals_ += n;
         counterOffset_[static_cast<std::size_t>(tr.counter)] += static_cast<std::int64_t>(n & 1);
         return true;
     };
     traffic_.erase(std::remove_if(traffic_.begin(), traffic_.end(), trafficDone), traffic_.end());
+    retireNext_ = kNever;
+    for (const Spread& sp : spreads_)
+        retireNext_ = std::min(retireNext_, sp.to);
+    for (const Traffic& tr : traffic_)
+        retireNext_ = std::min(retireNext_, tr.end);
+    if (retiredAtNow)
+        invalidateStealsThrough(now_);
+    else if (retired && now_ > 0)
+        invalidateStealsThrough(now_ - 1);
 }
 
-Mct Machine::finishTime(Mct t0, Mct work) const {
+Mct Machine::finishTime(Mct t0, Mct work, Mct stop) const {
     if (work == 0)
         return t0;
-    const Mct c0 = stealsBefore(t0);
+    // The iterates rise monotonically (stealsBefore never decreases) to the least solution from
+    // below: once one passes `stop`, so does the solution.
     Mct t = t0 + work;
+    if (t > stop)
+        return kNever;
+    const Mct c0 = stealsBefore(t0);
     for (;;) {
         const Mct next = t0 + work + (stealsBefore(t) - c0);
         if (next == t)
             return t;
+        if (next > stop)
+            return kNever;
         t = next;
     }
 }
@@ -534,28 +578,19 @@ void Machine::refreshHardwareNext() {
     hardwareNext_ = t;
 }
 
-Mct Machine::nextEventTime() const {
-    // hardwareNext_ is refreshed whenever a timer or a periodic source is set or has fired.
-    Mct t = hardwareNext_;
-    if (t6Enabled_)
-        t = std::min(t, t6ZoutTime_);
-    if (!events_.empty())
-        t = std::min(t, events_.front().at);
-    return t;
-}
-
-void Machine::processEvents() {
-    // nextEventTime() is the earliest of exactly the sources below: nothing is due before it.
-    if (nextEventTime() > now_)
-        return;
-    for (Timer tm : {Timer::Time3, Timer::Time4, Timer::Time5}) {
-        TimerCell& c = timers_[timerIndex(tm)];
-        while (timerOverflowTime(tm) <= now_) {
-            const Interrupt which = tm == Timer::Time3
-                                        ? Interrupt::T3
-                                        : (tm == Timer::Time4 ? Interrupt::T4 : Interrupt::T5);
-            pending_.set(index(which));
-            c.nextOverflowTick += kTimerCycle;
+void Machine::processDueEvents() {
+    // hardwareNext_ is the earliest timer overflow and periodic request: when it is later, only
+    // TIME6 and the event queue can be due.
+    if (hardwareNext_ <= now_) {
+        for (Timer tm : {Timer::Time3, Timer::Time4, Timer::Time5}) {
+            TimerCell& c = timers_[timerIndex(tm)];
+            while (timerOverflowTime(tm) <= now_) {
+                const Interrupt which =
+                    tm == Timer::Time3 ? Interrupt::T3
+                                       : (tm == Timer::Time4 ? Interrupt::T4 : Interrupt::T5);
+                pending_.set(index(which));
+                c.nextOverflowTick += kTimerCycle;
+            }
         }
     }
     if (t6Enabled_ && t6ZoutTime_ <= now_) {
@@ -570,13 +605,15 @@ void Machine::processEvents() {
             static_cast<std::uint16_t>(channels_[chan::kChan13] & ~ch13::kEnableT6);
         notify(chan::kChan13);
     }
-    for (std::size_t i = 0; i < kInterruptCount; ++i) {
-        while (periodic_[i] != 0 && periodicNext_[i] <= now_) {
-            pending_.set(i);
-            periodicNext_[i] += periodic_[i];
+    if (hardwareNext_ <= now_) { // again: the channel 13 observers may have set a source
+        for (std::size_t i = 0; i < kInterruptCount; ++i) {
+            while (periodic_[i] != 0 && periodicNext_[i] <= now_) {
+                pending_.set(i);
+                periodicNext_[i] += periodic_[i];
+            }
         }
+        refreshHardwareNext();
     }
-    refreshHardwareNext();
     auto later = [](const Event& a, const Event& b) { return eventLater(a, b); };
     while (!events_.empty() && events_.front().at <= now_) {
         std::pop_heap(events_.begin(), events_.end(), later);
@@ -602,8 +639,9 @@ void Machine::countPulses(Counter c, std::int32_t pulses, Mct from, Mct to) {
     if (pulses == 0)
         return;
     const int sign = pulses < 0 ? -1 : 1;
-    spreads_.push_back({from, to, std::llabs(pulses), sign, static_cast<int>(index(c))});
-    invalidateSteals();
+    spreads_.push_back(makeSpread(from, to, std::llabs(pulses), sign, static_cast<int>(index(c))));
+    retireNext_ = std::min(retireNext_, to);
+    invalidateStealsAfter(from); // a spread counts nothing before from + 1
     lastSign_[index(c)] = sign;
     if (spreads_.size() > 64)
         retireSources();
@@ -616,15 +654,18 @@ int Machine::injectCounterTraffic(Counter c, Mct pps, Mct from, Mct until) {
                counterName(c));
     const int id = nextTrafficId_++;
     traffic_.push_back({id, from, std::max(until, from), pps, static_cast<int>(index(c))});
-    invalidateSteals();
+    retireNext_ = std::min(retireNext_, traffic_.back().end);
+    invalidateStealsAfter(from); // traffic counts nothing before from + 1
     return id;
 }
 
 void Machine::stopCounterTraffic(int id, Mct at) {
     invalidateSteals();
     for (Traffic& tr : traffic_)
-        if (tr.id == id)
+        if (tr.id == id) {
             tr.end = std::max(tr.start, std::min(tr.end, std::max(at, now_)));
+            retireNext_ = std::min(retireNext_, tr.end);
+        }
 }
 
 void Machine::setInputBits(Channel ch, std::uint16_t mask, std::uint16_t bits, Mct at) {
@@ -656,8 +697,9 @@ void Machine::navKeys(std::uint16_t bits, Mct at) {
 void Machine::radarWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Rnrad)] = word & 077777;
-        spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter}); // SHINC/SHANC
-        invalidateSteals();
+        spreads_.push_back(makeSpread(now_, now_, kSerialWordShifts, 1, kNoCounter)); // SHINC/SHANC
+        retireNext_ = std::min(retireNext_, now_);
+        invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Radarupt));
     });
 }
@@ -665,8 +707,9 @@ void Machine::radarWord(std::uint16_t word, Mct at) {
 void Machine::uplinkWord(std::uint16_t word, Mct at) {
     schedule(at, [this, word] {
         counterOffset_[index(Counter::Inlink)] = word & 077777;
-        spreads_.push_back({now_, now_, kSerialWordShifts, 1, kNoCounter});
-        invalidateSteals();
+        spreads_.push_back(makeSpread(now_, now_, kSerialWordShifts, 1, kNoCounter));
+        retireNext_ = std::min(retireNext_, now_);
+        invalidateStealsAfter(now_);
         pending_.set(index(Interrupt::Uprupt));
     });
 }
@@ -709,7 +752,7 @@ void Machine::run(Mct until) {
         processEvents();
         if (inIsr_) {
             const Mct stop = std::min(until, nextEventTime());
-            const Mct tf = finishTime(now_, isrRemaining_);
+            const Mct tf = finishTime(now_, isrRemaining_, stop);
             if (tf <= stop) {
                 isrCycles_ += isrRemaining_;
                 isrRemaining_ = 0;
@@ -756,7 +799,7 @@ void Machine::run(Mct until) {
         if (jaskRemaining_ > 0) {
             // A JASK: interrupt-level work with interrupts enabled, ahead of the foreground.
             const Mct stop = std::min(until, nextEventTime());
-            const Mct tf = finishTime(now_, jaskRemaining_);
+            const Mct tf = finishTime(now_, jaskRemaining_, stop);
             if (tf <= stop) {
                 isrCycles_ += jaskRemaining_;
                 jaskRemaining_ = 0;
@@ -782,8 +825,8 @@ void Machine::run(Mct until) {
             now_ = std::min(until, tEvent);
             continue;
         }
-        const Mct tf = finishTime(now_, fgRemaining_);
         const Mct stop = std::min(until, tEvent);
+        const Mct tf = finishTime(now_, fgRemaining_, stop);
         if (tf <= stop) {
             zeroSegments_ = fgRemaining_ == 0 && tf == now_ ? zeroSegments_ + 1 : 0;
             LMG_ASSERT(zeroSegments_ < 1000000, "the software returns only zero-cost segments",

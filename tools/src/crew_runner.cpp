@@ -385,9 +385,30 @@ bool Runner::displayUnchanged(const agc::dsky::DisplayState& d) const {
     return std::memcmp(&d, &lastDisplay_, sizeof d) == 0;
 }
 
-bool Runner::needsVehicle(std::optional<double> altitudeLowerBoundFt) const {
-    if (hover_)
+bool Runner::needsVehicle(const std::optional<double>& altitudeLowerBoundFt) const {
+    if (hoverLooksNext())
         return true;
+    const VehicleNeeds& needs = vehicleNeeds();
+    if (needs.always)
+        return true;
+    // Some armed ALT < line the bound does not decide as false.
+    return needs.altitude && (!altitudeLowerBoundFt || *altitudeLowerBoundFt < needs.maxAltitudeFt);
+}
+
+bool Runner::hoverLooksNext() const {
+    // runHover reads the vehicle only at its looks (every kHoverLook); the next step is at
+    // last_ + 1.
+    return hover_ && last_ + 1 >= hoverNext_;
+}
+
+bool Runner::readsAltitudeBound() const {
+    if (hoverLooksNext())
+        return false;
+    const VehicleNeeds& needs = vehicleNeeds();
+    return !needs.always && needs.altitude;
+}
+
+const Runner::VehicleNeeds& Runner::vehicleNeeds() const {
     // The armed lines' needs change only when a line is added or disarmed: judged again then.
     if (needs_.lines != lines_.size() || needs_.disarmed != disarmed_) {
         needs_ = {};
@@ -411,10 +432,7 @@ bool Runner::needsVehicle(std::optional<double> altitudeLowerBoundFt) const {
             }
         }
     }
-    if (needs_.always)
-        return true;
-    // Some armed ALT < line the bound does not decide as false.
-    return needs_.altitude && (!altitudeLowerBoundFt || *altitudeLowerBoundFt < needs_.maxAltitudeFt);
+    return needs_;
 }
 
 bool Runner::idle() const {
@@ -465,18 +483,25 @@ void Runner::step(const Observation& obs) {
     for (; conditionScanned_ < lines_.size(); ++conditionScanned_)
         if (isCondition(lines_[conditionScanned_].line.trigger))
             conditionLines_.push_back(conditionScanned_);
+    bool disarmedSeen = false;
     for (const std::size_t i : conditionLines_) {
         LineState& l = lines_[i];
+        if (!l.armed) {
+            // Never occurs again (lines are not re-armed) and its last value is never read:
+            // dropped from the list below.
+            disarmedSeen = true;
+            continue;
+        }
         if (sameDisplay && i < judgedLines_ &&
             (l.line.trigger.event == Event::Flash || l.line.trigger.event == Event::Display))
             continue;
-        if (!obs.vehicle && !l.armed)
-            continue; // never occurs again (and its last value is never read)
         const bool now = conditionHolds(l.line.trigger, obs);
         if (now && !l.lastCondition)
             occur(i, t);
         l.lastCondition = now;
     }
+    if (disarmedSeen)
+        std::erase_if(conditionLines_, [this](std::size_t i) { return !lines_[i].armed; });
 
     lastDisplay_ = obs.display;
     haveDisplay_ = true;

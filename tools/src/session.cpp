@@ -21,8 +21,11 @@ void Driver::observe() {
     // The vehicle snapshot only when something reads it: an event's summary entry (its
     // altitude), or the runner's conditions and pilots (Runner::needsVehicle, which an altitude
     // bound often answers without it).
+    double boundFt = 0;
     const std::optional<double> altBound =
-        fresh_.empty() ? session_.altitudeLowerBoundFt() : std::nullopt;
+        fresh_.empty() && runner_.readsAltitudeBound() && session_.altitudeLowerBoundFt(boundFt)
+            ? std::optional<double>(boundFt)
+            : std::nullopt;
     const bool vehicle = !fresh_.empty() || runner_.needsVehicle(altBound);
     const VehicleSnapshot snap = vehicle ? session_.snapshot() : VehicleSnapshot{};
     for (const crew::RunEvent& e : fresh_) {
@@ -36,7 +39,9 @@ void Driver::observe() {
     obs.t = session_.now();
     obs.display = session_.display();
     obs.altitudeFt = snap.altitudeFt;
-    obs.horizontalSpeedFps = std::hypot(snap.forwardVelocityFps, snap.lateralVelocityFps);
+    // Without the snapshot every vehicle field is the default 0 (and hypot(0, 0) is 0).
+    obs.horizontalSpeedFps =
+        vehicle ? std::hypot(snap.forwardVelocityFps, snap.lateralVelocityFps) : 0.0;
     obs.lateralVelocityFps = snap.lateralVelocityFps;
     obs.forwardVelocityFps = snap.forwardVelocityFps;
     obs.siteAheadFt = snap.siteDownrangeFt - snap.lmDownrangeFt;
@@ -109,7 +114,8 @@ RunSummary flyRun(const RunRequest& request, Session& session, std::ostream& out
         request.until ? std::optional<int>(driver.runner().watch(*request.until)) : std::nullopt;
     auto stopped = [&] { return until && driver.runner().watchFired(*until).has_value(); };
     auto drain = [&] {
-        out << transcript.takeNewText();
+        if (const std::string text = transcript.takeNewText(); !text.empty())
+            out << text;
         rows.clear();
         session.takeTelemetry(rows);
         if (!request.telemetryPath.empty()) // formatted only for the file that asks for it

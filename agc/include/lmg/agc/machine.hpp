@@ -25,6 +25,7 @@
 #include <lmg/agc/time.hpp>
 #include <lmg/fixedpoint/word.hpp>
 
+#include <algorithm>
 #include <array>
 #include <bitset>
 #include <cstdint>
@@ -183,7 +184,12 @@ class Machine final : public Bus {
         std::int64_t n; //!< pulses, > 0
         int sign;       //!< +1 or -1
         int counter;    //!< target counter index
+        /// Division by the length without a divide (spreadCount): ceil(2^64 / len) for len >= 2,
+        /// exact for numerators up to maxNum (floor((2^64 - 1) / len)).
+        Mct lenMagic = 0;
+        Mct maxNum = 0;
     };
+    static Spread makeSpread(Mct from, Mct to, std::int64_t n, int sign, int counter);
     struct Traffic {
         int id;
         Mct start, end, pps;
@@ -208,19 +214,51 @@ class Machine final : public Bus {
     void schedule(Mct at, std::function<void()> apply);
 
     // time advance
-    Mct finishTime(Mct t0, Mct work) const;
+    /// The end of `work` MCT of processor work started at t0, or kNever if it ends after `stop`.
+    Mct finishTime(Mct t0, Mct work, Mct stop) const;
     /// Processor cycles in [t0, t1): the span less the steals in it. Negative when a burst of
     /// simultaneous increments is still being served at t1.
     std::int64_t workBetween(Mct t0, Mct t1) const;
-    Mct nextEventTime() const;
+    Mct nextEventTime() const {
+        // hardwareNext_ is refreshed whenever a timer or a periodic source is set or has fired.
+        Mct t = hardwareNext_;
+        if (t6Enabled_)
+            t = std::min(t, t6ZoutTime_);
+        if (!events_.empty())
+            t = std::min(t, events_.front().at);
+        return t;
+    }
     Mct computeStealsBefore(Mct t) const;
     /// Every change to a source of steals (timers, clock, TIME6, spreads, traffic, output
     /// trains, retirement) calls this before stealsBefore() is asked again.
     void invalidateSteals() { stealsMemo_[0].t = stealsMemo_[1].t = kNever; }
+    /// A change that leaves stealsBefore(t) as it was for every t <= `at` (a new source whose
+    /// first increment counts from at + 1).
+    void invalidateStealsAfter(Mct at) {
+        for (StealsMemo& m : stealsMemo_)
+            if (m.t != kNever && m.t > at)
+                m.t = kNever;
+    }
+    /// A change that leaves stealsBefore(t) as it was for every t > `at` (retirement).
+    void invalidateStealsThrough(Mct at) {
+        for (StealsMemo& m : stealsMemo_)
+            if (m.t <= at)
+                m.t = kNever;
+    }
     /// Recomputes hardwareNext_ from the timers and the periodic sources.
     void refreshHardwareNext();
-    void processEvents();
-    void retireSources();
+    void processEvents() {
+        // nextEventTime() is the earliest of exactly the sources processDueEvents() looks at:
+        // nothing is due before it (checked inline: most calls find nothing due).
+        if (nextEventTime() <= now_)
+            processDueEvents();
+    }
+    void processDueEvents();
+    void retireSources() {
+        if (retireNext_ <= now_) // else no spread or traffic has ended yet
+            retireEnded();
+    }
+    void retireEnded();
 
     // timers
     Mct timerTicks(Timer t, Mct at) const;
@@ -267,6 +305,8 @@ class Machine final : public Bus {
     int nextTrafficId_ = 1;
     std::array<OutputTrain, kCounterCount> trains_{};
     Mct committedSteals_ = 0;
+    Mct trainsStolen_ = 0; //!< the sum of trains_[].stolenBefore
+    Mct retireNext_ = kNever; //!< the earliest end of a spread or traffic (retireSources)
     struct StealsMemo {
         Mct t = kNever;
         Mct steals = 0;

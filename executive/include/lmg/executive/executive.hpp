@@ -263,7 +263,22 @@ class Executive final : public agc::Software {
     ExecStats stats_;
     bool profiling_ = false;
     std::map<std::string, Mct, std::less<>> profile_;
+    /// Recently used profile_ entries, direct-mapped on a few characters of the name and checked
+    /// by the whole name: account() runs at every job step and interrupt, and the ordered map's
+    /// string comparisons cost more than the work they account.
+    struct AccountCache {
+        std::string_view name; //!< the entry's key (stored in profile_)
+        Mct* value = nullptr;
+    };
+    std::array<AccountCache, 32> accountCache_{};
     void account(std::string_view name, Mct mct);
+    /// The same for a name that never changes at a call site: its entry is looked up once (on
+    /// the first nonzero charge, as account() would create it) and kept in `slot`.
+    void account(Mct*& slot, std::string_view name, Mct mct);
+    Mct* execAccount_ = nullptr;   //!< "EXEC"
+    Mct* t3Account_ = nullptr;     //!< "T3RUPT"
+    Mct* t4Account_ = nullptr;     //!< "T4RUPT"
+    std::array<Mct*, agc::kInterruptCount> interruptAccount_{}; //!< interruptName(i)
 
     // executive
     std::array<CoreSet, kCoreSets> cores_;
