@@ -484,6 +484,7 @@ void Runner::step(const Observation& obs) {
         if (isCondition(lines_[conditionScanned_].line.trigger))
             conditionLines_.push_back(conditionScanned_);
     bool disarmedSeen = false;
+    altitudeTrue_ = false;
     for (const std::size_t i : conditionLines_) {
         LineState& l = lines_[i];
         if (!l.armed) {
@@ -499,6 +500,8 @@ void Runner::step(const Observation& obs) {
         if (now && !l.lastCondition)
             occur(i, t);
         l.lastCondition = now;
+        if (now && l.armed && l.line.trigger.event == Event::AltitudeBelow)
+            altitudeTrue_ = true;
     }
     if (disarmedSeen)
         std::erase_if(conditionLines_, [this](std::size_t i) { return !lines_[i].armed; });
@@ -584,6 +587,43 @@ void Runner::step(const Observation& obs) {
               [](const Queued& a, const Queued& b) { return a.seq < b.seq; });
     for (const Queued& q : out)
         sink_.apply(q.input);
+}
+
+bool Runner::quietStep(const agc::dsky::DisplayState& d) const {
+    const Cs t = last_ + 1;
+    // 1. No event to match (the Driver gives none: it calls this only without fresh events).
+    if (!events_.empty())
+        return false;
+    // 2. Every condition line judged at the last step, on the same display: the display
+    //    conditions keep their values; the altitude conditions are false (the bound decides them,
+    //    needsVehicle() being false) and were false; no speed condition (it needs the vehicle).
+    if (!haveDisplay_ || judgedLines_ != lines_.size() || conditionScanned_ != lines_.size() ||
+        altitudeTrue_ || vehicleNeeds().always || !displayUnchanged(d))
+        return false;
+    // 3. Nothing fires.
+    for (const Firing& f : firings_)
+        if (f.due <= t)
+            return false;
+    // 4. No commander (he watches at every step) and no HOVER look.
+    if (commander_ || (hover_ && t >= hoverNext_))
+        return false;
+    // 5. No input due.
+    auto due = [t](const Device& dev) {
+        return !dev.queue.empty() && std::max(dev.queue.front().requested, dev.freeAt) <= t;
+    };
+    if (due(keyboard_) || due(stick_) || due(rod_))
+        return false;
+    for (const Queued& q : timed_)
+        if (q.requested <= t)
+            return false;
+    return true;
+}
+
+void Runner::stepQuiet(Cs t) {
+    LMG_ASSERT(t == last_ + 1, t, last_);
+    // What step() would leave: the same display, lines and condition values (the ALT lines false
+    // again, the display lines skipped), nothing fired or served.
+    last_ = t;
 }
 
 void Runner::fire(std::size_t index, Cs t) {

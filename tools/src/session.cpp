@@ -27,6 +27,14 @@ void Driver::observe() {
             ? std::optional<double>(boundFt)
             : std::nullopt;
     const bool vehicle = !fresh_.empty() || runner_.needsVehicle(altBound);
+    // Most centiseconds nothing can fire: only the runner's clock moves (Runner::quietStep).
+    if (!vehicle && runner_.quietStep(session_.display())) {
+        const crew::Cs t = session_.now();
+        runner_.stepQuiet(t);
+        if (transcript_)
+            transcript_->observe(t, session_.agcCs(), session_.display());
+        return;
+    }
     const VehicleSnapshot snap = vehicle ? session_.snapshot() : VehicleSnapshot{};
     for (const crew::RunEvent& e : fresh_) {
         runner_.notify(e);
@@ -114,8 +122,8 @@ RunSummary flyRun(const RunRequest& request, Session& session, std::ostream& out
         request.until ? std::optional<int>(driver.runner().watch(*request.until)) : std::nullopt;
     auto stopped = [&] { return until && driver.runner().watchFired(*until).has_value(); };
     auto drain = [&] {
-        if (const std::string text = transcript.takeNewText(); !text.empty())
-            out << text;
+        if (transcript.hasNewText()) // a line or two in a run of 130,000 centiseconds
+            out << transcript.takeNewText();
         rows.clear();
         session.takeTelemetry(rows);
         if (!request.telemetryPath.empty()) // formatted only for the file that asks for it

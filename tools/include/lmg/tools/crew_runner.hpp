@@ -200,6 +200,15 @@ class Runner {
     /// nothing that needs the vehicle anyway); otherwise the bound need not be computed.
     bool readsAltitudeBound() const;
 
+    /// Whether the next step (at lastStep() + 1) would do nothing but move the clock, for an
+    /// observation with display `d`, no vehicle fields (needsVehicle() false) and no event
+    /// notified: every condition line already judged on this display or decided false by the
+    /// altitude bound with its last value false, no firing and no input due, no commander and no
+    /// HOVER look. The Driver then calls stepQuiet() instead of building the observation.
+    bool quietStep(const agc::dsky::DisplayState& d) const;
+    /// The step at t when quietStep() is true: the same state step() would leave.
+    void stepQuiet(Cs t);
+
     /// The last step's time (-1 before the first).
     Cs lastStep() const { return last_; }
     /// Nothing is pending: no delayed firing, no queued input (AT lines still to come and armed
@@ -268,6 +277,8 @@ class Runner {
     agc::dsky::DisplayState lastDisplay_;
     bool haveDisplay_ = false;
     std::size_t judgedLines_ = 0;
+    /// Some armed ALT < line was true at the last step (a step with the bound would make it false).
+    bool altitudeTrue_ = false;
     /// The condition lines (indices, ascending), for lines_[0, conditionScanned_).
     std::vector<std::size_t> conditionLines_;
     std::size_t conditionScanned_ = 0;

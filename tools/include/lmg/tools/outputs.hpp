@@ -194,6 +194,8 @@ class Transcript {
     std::string text() const;
     /// Lines written since the last call (for printing as the run goes).
     std::string takeNewText();
+    /// Whether takeNewText() would return text (a check without building a string).
+    bool hasNewText() const { return printed_ < entries_.size(); }
 
   private:
     Cs settle_;
