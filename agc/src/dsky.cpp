@@ -15,6 +15,8 @@ Decoder::Decoder() {
 
 void Decoder::channelWritten(Mct t, Channel ch, std::uint16_t value) {
     (void)t;
+    if (ch == chan::kOut0 || ch == chan::kDsalmout || ch == chan::kChan13)
+        ++version_; // the state may change (a write of the same bits counts too)
     if (ch == chan::kOut0) {
         const RelayWord w = RelayWord::decode(value);
         if (w.row != 0 && w.row <= row::kLamps)
@@ -33,6 +35,7 @@ void Decoder::channelWritten(Mct t, Channel ch, std::uint16_t value) {
 
 void Decoder::restartLightChanged(Mct t, bool on) {
     (void)t;
+    ++version_;
     state_.restart = on;
 }
 

@@ -327,6 +327,7 @@ Runner::Runner(ActionSink& sink, const Script& script, Recorder* recorder, Input
 }
 
 int Runner::watch(const Trigger& t) {
+    quietValid_ = false;
     LMG_ASSERT(t.kind == Trigger::Kind::At || t.kind == Trigger::Kind::When,
                static_cast<int>(t.kind));
     LineState s;
@@ -345,6 +346,7 @@ std::optional<Cs> Runner::watchFired(int id) const {
 }
 
 void Runner::act(const Action& a) {
+    quietValid_ = false;
     LineState s;
     s.line.trigger.kind = Trigger::Kind::At;
     s.line.trigger.time = last_ + 1;
@@ -355,6 +357,7 @@ void Runner::act(const Action& a) {
 }
 
 void Runner::stopScript() {
+    quietValid_ = false;
     if (stopped_)
         return;
     stopped_ = true;
@@ -377,62 +380,27 @@ std::optional<SiteOffset> Runner::commanderSite() const {
     return commander_->params().site;
 }
 
-bool Runner::displayUnchanged(const agc::dsky::DisplayState& d) const {
-    // Every field, in one comparison: the characters, the lamp word and the flags fill the
-    // struct without padding (34 bytes), and copies copy every byte.
-    static_assert(sizeof(agc::dsky::DisplayState) == 24 + 2 + 8,
-                  "DisplayState has padding or new fields: compare it field by field");
-    return std::memcmp(&d, &lastDisplay_, sizeof d) == 0;
-}
-
-bool Runner::needsVehicle(const std::optional<double>& altitudeLowerBoundFt) const {
-    if (hoverLooksNext())
-        return true;
-    const VehicleNeeds& needs = vehicleNeeds();
-    if (needs.always)
-        return true;
-    // Some armed ALT < line the bound does not decide as false.
-    return needs.altitude && (!altitudeLowerBoundFt || *altitudeLowerBoundFt < needs.maxAltitudeFt);
-}
-
-bool Runner::hoverLooksNext() const {
-    // runHover reads the vehicle only at its looks (every kHoverLook); the next step is at
-    // last_ + 1.
-    return hover_ && last_ + 1 >= hoverNext_;
-}
-
-bool Runner::readsAltitudeBound() const {
-    if (hoverLooksNext())
-        return false;
-    const VehicleNeeds& needs = vehicleNeeds();
-    return !needs.always && needs.altitude;
-}
-
-const Runner::VehicleNeeds& Runner::vehicleNeeds() const {
-    // The armed lines' needs change only when a line is added or disarmed: judged again then.
-    if (needs_.lines != lines_.size() || needs_.disarmed != disarmed_) {
-        needs_ = {};
-        needs_.lines = lines_.size();
-        needs_.disarmed = disarmed_;
-        for (const LineState& l : lines_) {
-            // A line no longer armed never occurs again: its condition is not looked at.
-            if (!l.armed || !isCondition(l.line.trigger))
-                continue;
-            switch (l.line.trigger.event) {
-            case Event::AltitudeBelow:
-                needs_.altitude = true;
-                needs_.maxAltitudeFt = std::max(needs_.maxAltitudeFt, l.line.trigger.altitudeFt);
-                break;
-            case Event::SpeedBelow:
-            case Event::LateralSpeed:
-                needs_.always = true;
-                break;
-            default:
-                break;
-            }
+void Runner::rebuildNeeds() const {
+    needs_ = {};
+    needs_.lines = lines_.size();
+    needs_.disarmed = disarmed_;
+    for (const LineState& l : lines_) {
+        // A line no longer armed never occurs again: its condition is not looked at.
+        if (!l.armed || !isCondition(l.line.trigger))
+            continue;
+        switch (l.line.trigger.event) {
+        case Event::AltitudeBelow:
+            needs_.altitude = true;
+            needs_.maxAltitudeFt = std::max(needs_.maxAltitudeFt, l.line.trigger.altitudeFt);
+            break;
+        case Event::SpeedBelow:
+        case Event::LateralSpeed:
+            needs_.always = true;
+            break;
+        default:
+            break;
         }
     }
-    return needs_;
 }
 
 bool Runner::idle() const {
@@ -441,6 +409,7 @@ bool Runner::idle() const {
 }
 
 void Runner::notify(const RunEvent& e) {
+    quietValid_ = false;
     LMG_ASSERT(e.t >= last_, e.t, last_); // an event is notified before the step after it
     events_.push_back(e);
 }
@@ -463,6 +432,7 @@ void Runner::occur(std::size_t index, Cs when) {
 }
 
 void Runner::step(const Observation& obs) {
+    quietValid_ = false;
     const Cs t = obs.t;
     LMG_ASSERT(last_ < 0 || t == last_ + 1, t, last_);
     last_ = t;
@@ -589,34 +559,28 @@ void Runner::step(const Observation& obs) {
         sink_.apply(q.input);
 }
 
-bool Runner::quietStep(const agc::dsky::DisplayState& d) const {
-    const Cs t = last_ + 1;
-    // 1. No event to match (the Driver gives none: it calls this only without fresh events).
-    if (!events_.empty())
-        return false;
-    // 2. Every condition line judged at the last step, on the same display: the display
-    //    conditions keep their values; the altitude conditions are false (the bound decides them,
-    //    needsVehicle() being false) and were false; no speed condition (it needs the vehicle).
+void Runner::refreshQuiet() const {
+    quietValid_ = true;
+    quietUntil_ = 0;
+    // Every condition line judged at the last step: on the same display the display conditions
+    // keep their values; the altitude conditions are false (the bound decides them, the Driver
+    // asking only when needsVehicle() is false) and were false; no speed condition (it needs the
+    // vehicle); no commander (he watches at every step).
     if (!haveDisplay_ || judgedLines_ != lines_.size() || conditionScanned_ != lines_.size() ||
-        altitudeTrue_ || vehicleNeeds().always || !displayUnchanged(d))
-        return false;
-    // 3. Nothing fires.
+        altitudeTrue_ || vehicleNeeds().always || commander_)
+        return;
+    // Until the first firing, input or HOVER look is due.
+    Cs until = std::numeric_limits<Cs>::max();
     for (const Firing& f : firings_)
-        if (f.due <= t)
-            return false;
-    // 4. No commander (he watches at every step) and no HOVER look.
-    if (commander_ || (hover_ && t >= hoverNext_))
-        return false;
-    // 5. No input due.
-    auto due = [t](const Device& dev) {
-        return !dev.queue.empty() && std::max(dev.queue.front().requested, dev.freeAt) <= t;
-    };
-    if (due(keyboard_) || due(stick_) || due(rod_))
-        return false;
+        until = std::min(until, f.due);
+    if (hover_)
+        until = std::min(until, hoverNext_);
+    for (const Device* dev : {&keyboard_, &stick_, &rod_})
+        if (!dev->queue.empty())
+            until = std::min(until, std::max(dev->queue.front().requested, dev->freeAt));
     for (const Queued& q : timed_)
-        if (q.requested <= t)
-            return false;
-    return true;
+        until = std::min(until, q.requested);
+    quietUntil_ = until;
 }
 
 void Runner::stepQuiet(Cs t) {

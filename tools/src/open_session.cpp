@@ -86,6 +86,10 @@ class SimSession final : public Session {
     }
     bool ended() const override { return result_.has_value(); }
     const agc::dsky::DisplayState& display() const override { return dsky_.state(); }
+    bool displayVersion(std::uint64_t& v) const override {
+        v = dsky_.version();
+        return true;
+    }
     bool verbNounVisible() const override { return dsky_.verbNounVisible(sim_.now()); }
     void takeEvents(std::vector<crew::RunEvent>& out) override {
         out.insert(out.end(), events_.begin(), events_.end());

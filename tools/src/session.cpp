@@ -15,6 +15,19 @@ Driver::Driver(Session& session, const crew::Script& script, crew::Recorder* rec
     observe();
 }
 
+void Driver::observeTranscript(crew::Cs t, crew::Cs agcCs, const agc::dsky::DisplayState& d,
+                               bool versioned, std::uint64_t version) {
+    // The same version as the transcript's last look: the same display, which that look
+    // compared (the comparison is an equivalence): only a settled change can be written.
+    if (versioned && transcriptSeen_ && version == transcriptVersion_) {
+        transcript_->observeSame(t);
+        return;
+    }
+    transcript_->observe(t, agcCs, d);
+    transcriptSeen_ = versioned;
+    transcriptVersion_ = version;
+}
+
 void Driver::observe() {
     fresh_.clear();
     session_.takeEvents(fresh_);
@@ -28,11 +41,17 @@ void Driver::observe() {
             : std::nullopt;
     const bool vehicle = !fresh_.empty() || runner_.needsVehicle(altBound);
     // Most centiseconds nothing can fire: only the runner's clock moves (Runner::quietStep).
+    std::uint64_t version = 0;
+    const bool versioned = session_.displayVersion(version);
     if (!vehicle && runner_.quietStep(session_.display())) {
         const crew::Cs t = session_.now();
         runner_.stepQuiet(t);
-        if (transcript_)
-            transcript_->observe(t, session_.agcCs(), session_.display());
+        if (transcript_) {
+            if (versioned && transcriptSeen_ && version == transcriptVersion_)
+                transcript_->observeSame(t); // no agcCs() needed
+            else
+                observeTranscript(t, session_.agcCs(), session_.display(), versioned, version);
+        }
         return;
     }
     const VehicleSnapshot snap = vehicle ? session_.snapshot() : VehicleSnapshot{};
@@ -63,7 +82,8 @@ void Driver::observe() {
         obs.commanderLos_B = session_.lineOfSight_B(*site);
     runner_.step(obs);
     if (transcript_)
-        transcript_->observe(obs.t, vehicle ? snap.agcCs : session_.agcCs(), obs.display);
+        observeTranscript(obs.t, vehicle ? snap.agcCs : session_.agcCs(), obs.display, versioned,
+                          version);
 }
 
 std::vector<std::uint16_t> Driver::alarms() const {

@@ -241,7 +241,8 @@ void Simulation::runUntil(Mct t) {
     LMG_ASSERT(t >= now(), t, now());
     const Mct step = coupling_.config().step;
     for (;;) {
-        runDueActions();
+        if (!actions_.empty() && actions_.front().at <= now()) // most intervals have none due
+            runDueActions();
         if (now() >= t)
             break;
         // Intervals end on the step grid from MCT 0, and where an action is due.

@@ -139,6 +139,9 @@ class Decoder final : public OutputObserver {
     const DisplayState& state() const { return state_; }
     /// Relay words latched so far (row != 0).
     std::uint64_t wordsLatched() const { return words_; }
+    /// Counts the calls that may have changed state(): while it stays the same, state() is
+    /// unchanged (consumers skip their display comparisons).
+    std::uint64_t version() const { return version_; }
     /// The VERB and NOUN digits are visible at t: the DSKY flashes them (1.28 s period, on for
     /// 75 %) while channel 11 bit 6 is on.
     bool verbNounVisible(Mct t) const;
@@ -150,6 +153,7 @@ class Decoder final : public OutputObserver {
     std::array<std::uint16_t, 13> rows_{}; //!< last 11 relay bits per row
     DisplayState state_;
     std::uint64_t words_ = 0;
+    std::uint64_t version_ = 0;
 };
 
 } // namespace lmg::agc::dsky

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <deque>
 #include <limits>
 #include <optional>
@@ -195,17 +196,37 @@ class Runner {
     /// Whether the next step reads the observation's vehicle fields, given a lower bound on the
     /// altitude [ft] (nullopt: none known): a HOVER pilot's look reads them, and so does an armed
     /// speed condition or an altitude condition the bound does not already decide as false.
-    bool needsVehicle(const std::optional<double>& altitudeLowerBoundFt) const;
+    bool needsVehicle(const std::optional<double>& altitudeLowerBoundFt) const {
+        if (hoverLooksNext())
+            return true;
+        const VehicleNeeds& needs = vehicleNeeds();
+        if (needs.always)
+            return true;
+        // Some armed ALT < line the bound does not decide as false.
+        return needs.altitude &&
+               (!altitudeLowerBoundFt || *altitudeLowerBoundFt < needs.maxAltitudeFt);
+    }
     /// Whether needsVehicle()'s answer depends on the altitude bound (an armed ALT < condition and
     /// nothing that needs the vehicle anyway); otherwise the bound need not be computed.
-    bool readsAltitudeBound() const;
+    bool readsAltitudeBound() const {
+        if (hoverLooksNext())
+            return false;
+        const VehicleNeeds& needs = vehicleNeeds();
+        return !needs.always && needs.altitude;
+    }
 
     /// Whether the next step (at lastStep() + 1) would do nothing but move the clock, for an
     /// observation with display `d`, no vehicle fields (needsVehicle() false) and no event
     /// notified: every condition line already judged on this display or decided false by the
     /// altitude bound with its last value false, no firing and no input due, no commander and no
     /// HOVER look. The Driver then calls stepQuiet() instead of building the observation.
-    bool quietStep(const agc::dsky::DisplayState& d) const;
+    bool quietStep(const agc::dsky::DisplayState& d) const {
+        // The runner's part is kept until its state changes (a step, an event, a line added):
+        // quiet steps change nothing but the clock.
+        if (!quietValid_)
+            refreshQuiet();
+        return last_ + 1 < quietUntil_ && events_.empty() && displayUnchanged(d);
+    }
     /// The step at t when quietStep() is true: the same state step() would leave.
     void stepQuiet(Cs t);
 
@@ -251,7 +272,15 @@ class Runner {
     void runCommander(const Observation& obs);
     void runHover(const Observation& obs);
     void dropCommanderClicks();
-    bool displayUnchanged(const agc::dsky::DisplayState& d) const;
+    bool displayUnchanged(const agc::dsky::DisplayState& d) const {
+        // Every field, in one comparison: the characters, the lamp word and the flags fill the
+        // struct without padding (34 bytes), and copies copy every byte.
+        static_assert(sizeof(agc::dsky::DisplayState) == 24 + 2 + 8,
+                      "DisplayState has padding or new fields: compare it field by field");
+        return std::memcmp(&d, &lastDisplay_, sizeof d) == 0;
+    }
+    /// Works out quietUntil_ (quietStep()).
+    void refreshQuiet() const;
 
     ActionSink& sink_;
     Recorder* recorder_;
@@ -292,9 +321,23 @@ class Runner {
         double maxAltitudeFt = -std::numeric_limits<double>::infinity();
     };
     mutable VehicleNeeds needs_;
-    const VehicleNeeds& vehicleNeeds() const;
+    const VehicleNeeds& vehicleNeeds() const {
+        // The armed lines' needs change only when a line is added or disarmed: judged again then.
+        if (needs_.lines != lines_.size() || needs_.disarmed != disarmed_)
+            rebuildNeeds();
+        return needs_;
+    }
+    void rebuildNeeds() const;
     /// The HOVER pilot looks at the vehicle in the next step.
-    bool hoverLooksNext() const;
+    bool hoverLooksNext() const {
+        // runHover reads the vehicle only at its looks (every kHoverLook); the next step is at
+        // last_ + 1.
+        return hover_ && last_ + 1 >= hoverNext_;
+    }
+    /// quietStep(): the runner's own part holds for steps before quietUntil_ (0: not at all);
+    /// valid until the runner's state changes.
+    mutable bool quietValid_ = false;
+    mutable Cs quietUntil_ = 0;
 };
 
 } // namespace lmg::tools::crew

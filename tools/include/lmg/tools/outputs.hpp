@@ -188,6 +188,12 @@ class Transcript {
   public:
     explicit Transcript(Cs settle = 15) : settle_(settle) {}
     void observe(Cs missionCs, Cs agcCs, const agc::dsky::DisplayState& d);
+    /// observe() with the display the last call had (the caller knows it unchanged): only a
+    /// settled change is written.
+    void observeSame(Cs missionCs) {
+        if (pending_ && missionCs - pending_->missionCs >= settle_)
+            finish();
+    }
     /// Writes a change still settling (at the end of the run).
     void finish();
     const std::vector<TranscriptEntry>& entries() const { return entries_; }

@@ -69,6 +69,12 @@ class Session : public crew::ActionSink {
     virtual bool ended() const = 0;
     /// The DSKY as Decoder::state() holds it.
     virtual const agc::dsky::DisplayState& display() const = 0;
+    /// A number that stays the same while display() does not change (false: the session keeps
+    /// none, and every display is compared).
+    virtual bool displayVersion(std::uint64_t& v) const {
+        (void)v;
+        return false;
+    }
     /// The flashing VERB/NOUN digits are lit now (Decoder::verbNounVisible at the present MCT).
     virtual bool verbNounVisible() const = 0;
     /// Moves the events since the last call to `out` (appends, in order).
@@ -146,10 +152,17 @@ class Driver {
     std::vector<std::uint16_t> alarms() const;
     /// Feeds the transcript the display at every centisecond boundary from now on (not owned;
     /// nullptr: none).
-    void setTranscript(Transcript* t) { transcript_ = t; }
+    void setTranscript(Transcript* t) {
+        transcript_ = t;
+        transcriptSeen_ = false;
+    }
 
   private:
     void observe();
+    /// The transcript's look at the boundary: `d` as read before the runner's step, with the
+    /// session's display version then (`versioned` false: none kept).
+    void observeTranscript(crew::Cs t, crew::Cs agcCs, const agc::dsky::DisplayState& d,
+                           bool versioned, std::uint64_t version);
 
     Session& session_;
     crew::Runner runner_;
@@ -158,6 +171,9 @@ class Driver {
     std::vector<SummaryEvent> summaryEvents_;
     int program_ = 0;
     Transcript* transcript_ = nullptr;
+    /// The display version the transcript last saw (transcriptSeen_: it saw one with a version).
+    bool transcriptSeen_ = false;
+    std::uint64_t transcriptVersion_ = 0;
 };
 
 /// A session driven by `driver` one centisecond at a time until the run ends or `limitCs` of
