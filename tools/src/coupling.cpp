@@ -276,6 +276,8 @@ void Coupling::leadVehicle(Mct t1) {
 }
 
 void Coupling::applyOutputs() {
+    if (outputs_.empty()) // most intervals
+        return;
     const Mct t = fromVehicle(world_.now());
     for (const Output& o : outputs_)
         give(WorldInput::of(t, o.kind, o.value));

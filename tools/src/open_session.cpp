@@ -92,6 +92,8 @@ class SimSession final : public Session {
     }
     bool verbNounVisible() const override { return dsky_.verbNounVisible(sim_.now()); }
     void takeEvents(std::vector<crew::RunEvent>& out) override {
+        if (events_.empty()) // most centiseconds
+            return;
         out.insert(out.end(), events_.begin(), events_.end());
         events_.clear();
     }
@@ -147,6 +149,8 @@ class SimSession final : public Session {
     }
     std::uint64_t guidancePasses() const override { return passes_; }
     void takeTelemetry(std::vector<TelemetryRow>& out) override {
+        if (rows_.empty()) // a row a guidance pass
+            return;
         out.insert(out.end(), rows_.begin(), rows_.end());
         rows_.clear();
     }
