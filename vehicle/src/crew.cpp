@@ -95,6 +95,5 @@ std::optional<Mct> CrewControls::nextTransition() const {
     return a ? std::min(*a, rod.release()) : rod.release();
 }
 
-bool CrewControls::transitionPending() const { return rod.held() || aca.anyDeflected(); }
 
 } // namespace lmg::vehicle

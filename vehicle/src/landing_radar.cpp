@@ -167,8 +167,7 @@ LandingRadar::Aim LandingRadar::aim(Mct now, const RadarGeometry& g, RadarReadin
     a.pos = position(now);
     out.inPosition1 = powered_ && a.pos == 1;
     out.inPosition2 = powered_ && a.pos == 2;
-    const AntennaPosition& ap = (a.pos.value_or(commanded_) == 1) ? cfg_.position1 : cfg_.position2;
-    a.nbAnt = antennaToBody(ap);
+    a.nbAnt = nbAnt_[a.pos.value_or(commanded_) == 1 ? 0 : 1];
     a.mfAnt = g.C_MF_NB * a.nbAnt;
     a.origin = g.r_MF + g.C_MF_NB * cfg_.antennaOffset;
     a.upHere = unit(a.origin);

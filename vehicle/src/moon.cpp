@@ -17,7 +17,7 @@ double Moon::rotationAngle(Mct t) const {
 Mat3 Moon::fixedToInertial(Mct t) const {
     // The Moon-fixed frame is the inertial frame turned by +theta about Z, so
     // C_I_MF = transpose(frameRotationZ(theta)).
-    return transpose(frameRotationZ(rotationAngle(t)));
+    return transpose(fixedFromInertial(t));
 }
 
 Mat3 Moon::fixedToInertialAt(double seconds) const {
@@ -25,13 +25,13 @@ Mat3 Moon::fixedToInertialAt(double seconds) const {
 }
 
 Vec3 Moon::positionToFixed(const Vec3& r_I, Mct t) const {
-    return frameRotationZ(rotationAngle(t)) * r_I;
+    return fixedFromInertial(t) * r_I;
 }
 
 Vec3 Moon::positionToInertial(const Vec3& r_MF, Mct t) const { return fixedToInertial(t) * r_MF; }
 
 Vec3 Moon::velocityToFixed(const Vec3& r_I, const Vec3& v_I, Mct t) const {
-    return frameRotationZ(rotationAngle(t)) * (v_I - cross(spin(), r_I));
+    return fixedFromInertial(t) * (v_I - cross(spin(), r_I));
 }
 
 Vec3 Moon::velocityToInertial(const Vec3& r_MF, const Vec3& v_MF, Mct t) const {

@@ -121,7 +121,7 @@ struct CrewControls {
     }
     std::optional<Mct> nextTransition() const;
     /// nextTransition().has_value(), without building it.
-    bool transitionPending() const;
+    bool transitionPending() const { return rod.held() || aca.anyDeflected(); }
 };
 
 } // namespace lmg::vehicle

@@ -161,6 +161,9 @@ class LandingRadar {
     /// Lock-on: the condition must have held, sample to sample, for the acquisition delay.
     bool track(Mct now, bool cond, std::optional<Mct>& since) const;
     LandingRadarConfig cfg_;
+    /// antennaToBody() of cfg_'s position 1 and 2, made at construction (the configuration does
+    /// not change): aim() needs one at every sample.
+    std::array<Mat3, 2> nbAnt_{antennaToBody(cfg_.position1), antennaToBody(cfg_.position2)};
     bool powered_ = true;
     int commanded_ = 1;
     int from_ = 1;

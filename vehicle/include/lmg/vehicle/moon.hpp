@@ -51,7 +51,22 @@ class Moon {
     Vec3 velocityToInertial(const Vec3& r_MF, const Vec3& v_MF, Mct t) const;
 
   private:
+    /// frameRotationZ(rotationAngle(t)) (C_MF_I), kept for the last t: the vehicle's step, its
+    /// sensors and the radar ask for the same time several times over. A function of t alone,
+    /// so the cached matrix is the one computed afresh. Not for a Moon shared between threads.
+    const Mat3& fixedFromInertial(Mct t) const {
+        if (!rotationValid_ || t != rotationT_) {
+            rotationT_ = t;
+            rotation_ = frameRotationZ(rotationAngle(t));
+            rotationValid_ = true;
+        }
+        return rotation_;
+    }
+
     MoonConfig cfg_;
+    mutable Mct rotationT_ = 0;
+    mutable Mat3 rotation_{};
+    mutable bool rotationValid_ = false;
 };
 
 } // namespace lmg::vehicle
