@@ -275,9 +275,7 @@ void Coupling::leadVehicle(Mct t1) {
     }
 }
 
-void Coupling::applyOutputs() {
-    if (outputs_.empty()) // most intervals
-        return;
+void Coupling::applyOutputsNow() {
     const Mct t = fromVehicle(world_.now());
     for (const Output& o : outputs_)
         give(WorldInput::of(t, o.kind, o.value));
@@ -308,13 +306,8 @@ void Coupling::sampleDap() {
     }
 }
 
-void Coupling::syncCrew(Mct t1) {
+void Coupling::syncCrewNow(Mct t1) {
     const Mct t0 = now();
-    // The machine-side controls (vehicleLeads) change only through the crew entry points, which
-    // send their bits at once, and by their releases; releases before the last interval's end
-    // have been sent (and applied to crew_ below): with none pending, the bits are those sent.
-    if (cfg_.vehicleLeads && crewSent_ && !crew_.transitionPending())
-        return;
     vehicle::CrewControls c = bitsCrew();
     c.update(toVehicle(t0));
     sendCrewBits(c, t0);

@@ -583,13 +583,6 @@ void Runner::refreshQuiet() const {
     quietUntil_ = until;
 }
 
-void Runner::stepQuiet(Cs t) {
-    LMG_ASSERT(t == last_ + 1, t, last_);
-    // What step() would leave: the same display, lines and condition values (the ALT lines false
-    // again, the display lines skipped), nothing fired or served.
-    last_ = t;
-}
-
 void Runner::fire(std::size_t index, Cs t) {
     LineState& l = lines_[index];
     l.firedAt = t;

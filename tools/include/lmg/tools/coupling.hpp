@@ -234,10 +234,23 @@ class Coupling final : public agc::OutputObserver {
         WorldInput::Kind kind;
         std::int64_t value;
     };
-    void applyOutputs();
+    void applyOutputs() {
+        if (!outputs_.empty()) // most intervals have none
+            applyOutputsNow();
+    }
+    void applyOutputsNow();
     void give(const WorldInput& in);
     void sampleDap();
-    void syncCrew(Mct t1);
+    void syncCrew(Mct t1) {
+        // The machine-side controls (vehicleLeads) change only through the crew entry points,
+        // which send their bits at once, and by their releases; releases before the last
+        // interval's end have been sent (and applied to crew_): with none pending, the bits are
+        // those sent.
+        if (cfg_.vehicleLeads && crewSent_ && !crew_.transitionPending())
+            return;
+        syncCrewNow(t1);
+    }
+    void syncCrewNow(Mct t1);
     void sendCrewBits(const vehicle::CrewControls& c, Mct at);
     void sendDiscretes(const vehicle::RadarReading& r, Mct at);
     void crewChanged();

@@ -14,6 +14,7 @@
 #include <lmg/tools/crew_script.hpp>
 
 #include <lmg/agc/dsky.hpp>
+#include <lmg/fixedpoint/assert.hpp>
 #include <lmg/vehicle/crew.hpp>
 #include <lmg/vehicle/propulsion.hpp>
 
@@ -228,7 +229,12 @@ class Runner {
         return last_ + 1 < quietUntil_ && events_.empty() && displayUnchanged(d);
     }
     /// The step at t when quietStep() is true: the same state step() would leave.
-    void stepQuiet(Cs t);
+    void stepQuiet(Cs t) {
+        // What step() would leave: the same display, lines and condition values (the ALT lines
+        // false again, the display lines skipped), nothing fired or served.
+        LMG_ASSERT(t == last_ + 1, t, last_);
+        last_ = t;
+    }
 
     /// The last step's time (-1 before the first).
     Cs lastStep() const { return last_; }
