@@ -255,10 +255,8 @@ void Coupling::advance(Mct t1) {
     ++stats_.intervals;
 }
 
-void Coupling::leadVehicle(Mct t1) {
+void Coupling::leadVehicleNow(Mct t1) {
     const Mct w0 = fromVehicle(world_.now());
-    if (w0 >= t1)
-        return; // the vehicle is already there: its pulses are in
     const Mct g = (t1 + cfg_.step - 1) / cfg_.step * cfg_.step;
     if (read_ && !readSample_ && read_->done > w0 && read_->done <= g) {
         world_.advanceTo(toVehicle(read_->done));

@@ -54,6 +54,11 @@ void Driver::observe() {
         }
         return;
     }
+    observeStep(altBound, vehicle, versioned, version);
+}
+
+void Driver::observeStep(const std::optional<double>& altBound, bool vehicle, bool versioned,
+                         std::uint64_t version) {
     const VehicleSnapshot snap = vehicle ? session_.snapshot() : VehicleSnapshot{};
     for (const crew::RunEvent& e : fresh_) {
         runner_.notify(e);

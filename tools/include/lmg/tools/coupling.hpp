@@ -258,7 +258,12 @@ class Coupling final : public agc::OutputObserver {
     vehicle::CrewControls& bitsCrew() { return cfg_.vehicleLeads ? crew_ : world_.crew(); }
     /// vehicleLeads: the vehicle to the step grid at or after t1 (stopping at an LR read's
     /// completion to sample it), its sensor pulses and LR discretes deposited.
-    void leadVehicle(Mct t1);
+    void leadVehicle(Mct t1) {
+        if (fromVehicle(world_.now()) >= t1)
+            return; // the vehicle is already there: its pulses are in
+        leadVehicleNow(t1);
+    }
+    void leadVehicleNow(Mct t1);
     void depositSensors(Mct t0, Mct t1);
     void pulse(agc::Counter c, std::int64_t n, Mct t0, Mct t1);
     void runMachine(Mct t1);

@@ -159,6 +159,10 @@ class Driver {
 
   private:
     void observe();
+    /// observe()'s full step (events, the snapshot, the observation, the runner's step), out of
+    /// line so that the quiet centiseconds do not pay its frame.
+    [[gnu::noinline]] void observeStep(const std::optional<double>& altBound, bool vehicle,
+                                       bool versioned, std::uint64_t version);
     /// The transcript's look at the boundary: `d` as read before the runner's step, with the
     /// session's display version then (`versioned` false: none kept).
     void observeTranscript(crew::Cs t, crew::Cs agcCs, const agc::dsky::DisplayState& d,
