@@ -411,3 +411,87 @@ TEST(CrewRunnerHover, FliesTowardTheSiteAndUprightOverIt) {
     still.runTo(300);
     EXPECT_TRUE(still.log.inputs.empty());
 }
+
+// Runner::quietStep/stepQuiet (the Driver's quiet centiseconds): stepping only the clock when the
+// runner says the step is quiet gives the same inputs at the same centiseconds as stepping every
+// centisecond, and most centiseconds are quiet.
+namespace {
+void expectQuietSame(const std::string& script, const std::function<void(Cs, Harness&)>& world,
+                     const std::function<void(Harness&)>& events, Cs end, int minQuiet) {
+    Harness full(script), quiet(script);
+    quiet.quiet = true;
+    full.world = quiet.world = world;
+    events(full);
+    events(quiet);
+    full.runTo(end);
+    quiet.runTo(end);
+    EXPECT_FALSE(full.described().empty());
+    EXPECT_EQ(quiet.described(), full.described());
+    EXPECT_EQ(quiet.runner.lastStep(), full.runner.lastStep());
+    EXPECT_GE(quiet.quietSteps, minQuiet);
+    EXPECT_LT(quiet.quietSteps, end + 1);
+}
+} // namespace
+
+TEST(CrewRunnerQuiet, DisplayConditionsAndTimedLines) {
+    expectQuietSame("AT T+1 KEY V37E63E\n"
+                    "WHEN FLASH V06N64 +1 PRO\n"
+                    "WHENEVER FLASH V06N64 KEY 1\n"
+                    "WHEN DISPLAY V06N64 NTH 2 KEY 2\n"
+                    "WHEN FLASH V06N64 R1=15B42 KEY 3\n"
+                    "THEN +2 KEY 4\n"
+                    "WHEN DISPLAY V16N68 LPD FORWARD 3 EVERY 0.5\n",
+                    [](Cs t, Harness& w) {
+                        if (t == 1000)
+                            w.display = showing("64", "06", "64", "+15 42", true);
+                        if (t == 1300)
+                            w.display.verbNounFlash = false;
+                        if (t == 1500)
+                            w.display.verbNounFlash = true;
+                        if (t == 1510)
+                            w.display.compActy = true; // a change no condition reads
+                        if (t == 1700)
+                            w.display = showing("64", "16", "68", "+00000");
+                    },
+                    [](Harness&) {}, 2500, 2000);
+}
+
+TEST(CrewRunnerQuiet, AltitudeLinesDecidedByTheBound) {
+    // Below 900 ft (the highest ALT line) the bound no longer decides: full steps there.
+    expectQuietSame("WHEN ALT < 500 KEY 1\nWHENEVER ALT < 900 +0.1 KEY 2\n"
+                    "WHEN ALT < 100 FT KEY 3\n",
+                    [](Cs t, Harness& w) {
+                        if (t < 400)
+                            w.altitudeFt = 1000 - static_cast<double>(t);
+                        else if (t < 450)
+                            w.altitudeFt = 950;
+                        else
+                            w.altitudeFt = 950 - 2.0 * static_cast<double>(t - 450);
+                    },
+                    [](Harness&) {}, 1000, 100);
+}
+
+TEST(CrewRunnerQuiet, EventsDevicesAndTheHoverPilot) {
+    expectQuietSame("WHEN P64 +12 LPD RIGHT 1\n"
+                    "THEN +8 LPD FORWARD 2 EVERY 0.5\n"
+                    "WHEN THROTTLE_UP +30 N69 -4200 0 0\n"
+                    "WHENEVER ALARM +1 KEY KEYREL\n"
+                    "WHEN P66 MODE ATTHOLD\n"
+                    "THEN +0.5 ROD UP 2 EVERY 0.5\n"
+                    "THEN +1 ACA PITCH +2 FOR 1\n"
+                    "THEN +2 HOVER\n"
+                    "WHEN TOUCHDOWN HOVER OFF\n",
+                    [](Cs t, Harness& w) {
+                        w.seen.siteAheadFt = 200 - 0.05 * static_cast<double>(t);
+                        w.seen.forwardVelocityFps = 5;
+                        w.seen.altitudeRateFps = t % 700 < 300 ? -5.0 : -2.0;
+                    },
+                    [](Harness& h) {
+                        h.event(100, RunEvent::Kind::Program, 64);
+                        h.event(300, RunEvent::Kind::ThrottleUp);
+                        h.event(900, RunEvent::Kind::Alarm, 0, 01202);
+                        h.event(1200, RunEvent::Kind::Program, 66);
+                        h.event(2600, RunEvent::Kind::Touchdown);
+                    },
+                    3000, 1500);
+}

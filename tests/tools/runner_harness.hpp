@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct Harness {
     /// Called before each step with its time: the test's world.
     std::function<void(crew::Cs, Harness&)> world;
     crew::Cs t = -1;
+    /// Step as the Driver does: a quiet step (Runner::quietStep) only moves the clock.
+    bool quiet = false;
+    int quietSteps = 0;
 
     explicit Harness(const std::string& script, crew::InputTiming timing = {})
         : recorder(timing), runner(log, crew::parse(script, "t.crew"), &recorder, timing) {}
@@ -69,6 +73,17 @@ struct Harness {
                 runner.notify(it->second);
             if (world)
                 world(t, *this);
+            if (quiet) {
+                // The Driver's bound is below the altitude; 1 ft below here.
+                const bool vehicle = runner.readsAltitudeBound()
+                                         ? runner.needsVehicle(altitudeFt - 1.0)
+                                         : runner.needsVehicle(std::nullopt);
+                if (b == e && !vehicle && runner.quietStep(display)) {
+                    runner.stepQuiet(t);
+                    ++quietSteps;
+                    continue;
+                }
+            }
             crew::Observation o = seen;
             o.t = t;
             o.display = display;
