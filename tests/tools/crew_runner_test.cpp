@@ -457,7 +457,9 @@ TEST(CrewRunnerQuiet, DisplayConditionsAndTimedLines) {
 }
 
 TEST(CrewRunnerQuiet, AltitudeLinesDecidedByTheBound) {
-    // Below 900 ft (the highest ALT line) the bound no longer decides: full steps there.
+    // Below 900 ft (the highest ALT line) the bound no longer decides: full steps there. The
+    // climb back over 900 ft is seen only through the bound (quiet steps), and the drop at 450
+    // straight from 950 to 850 ft must count as the WHENEVER line's second occurrence.
     expectQuietSame("WHEN ALT < 500 KEY 1\nWHENEVER ALT < 900 +0.1 KEY 2\n"
                     "WHEN ALT < 100 FT KEY 3\n",
                     [](Cs t, Harness& w) {
@@ -466,7 +468,7 @@ TEST(CrewRunnerQuiet, AltitudeLinesDecidedByTheBound) {
                         else if (t < 450)
                             w.altitudeFt = 950;
                         else
-                            w.altitudeFt = 950 - 2.0 * static_cast<double>(t - 450);
+                            w.altitudeFt = 850 - static_cast<double>(t - 450);
                     },
                     [](Harness&) {}, 1000, 100);
 }
