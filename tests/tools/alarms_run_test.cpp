@@ -85,14 +85,23 @@ AlarmFlight fly(const Mission& mission) {
     return f;
 }
 
-/// The duty cycle between the samples at or after t0 and t1 (mission seconds).
-double dutyBetween(const AlarmFlight& f, double t0, double t1) {
+/// The first samples at or after t0 and t1 (mission seconds); null where the flight has none.
+struct SampleWindow {
     const DutySample* a = nullptr;
     const DutySample* b = nullptr;
+};
+SampleWindow samplesAt(const AlarmFlight& f, double t0, double t1) {
+    SampleWindow w;
     for (const DutySample& s : f.samples) {
-        if (!a && s.tS >= t0) a = &s;
-        if (!b && s.tS >= t1) b = &s;
+        if (!w.a && s.tS >= t0) w.a = &s;
+        if (!w.b && s.tS >= t1) w.b = &s;
     }
+    return w;
+}
+
+/// The duty cycle between the samples at or after t0 and t1 (mission seconds).
+double dutyBetween(const AlarmFlight& f, double t0, double t1) {
+    const auto [a, b] = samplesAt(f, t0, t1);
     if (!a || !b || b->stats.elapsed <= a->stats.elapsed) return std::nan("");
     const auto busy = [](const lmg::agc::CycleStats& c) { return static_cast<double>(c.elapsed - c.idle); };
     return (busy(b->stats) - busy(a->stats)) / static_cast<double>(b->stats.elapsed - a->stats.elapsed);
@@ -100,12 +109,7 @@ double dutyBetween(const AlarmFlight& f, double t0, double t1) {
 
 /// Where the cycles went between t0 and t1, as fractions of the elapsed time, largest first.
 void printBreakdown(const char* tag, const AlarmFlight& f, double t0, double t1) {
-    const DutySample* a = nullptr;
-    const DutySample* b = nullptr;
-    for (const DutySample& s : f.samples) {
-        if (!a && s.tS >= t0) a = &s;
-        if (!b && s.tS >= t1) b = &s;
-    }
+    const auto [a, b] = samplesAt(f, t0, t1);
     if (!a || !b) return;
     const double el = static_cast<double>(b->stats.elapsed - a->stats.elapsed);
     std::vector<std::pair<double, std::string>> rows;
@@ -143,12 +147,7 @@ void expectLands(const AlarmFlight& f) {
 
 /// The cycles `name` took between the samples at or after t0 and t1, as a fraction of the time.
 double shareBetween(const AlarmFlight& f, const std::string& name, double t0, double t1) {
-    const DutySample* a = nullptr;
-    const DutySample* b = nullptr;
-    for (const DutySample& s : f.samples) {
-        if (!a && s.tS >= t0) a = &s;
-        if (!b && s.tS >= t1) b = &s;
-    }
+    const auto [a, b] = samplesAt(f, t0, t1);
     if (!a || !b || b->stats.elapsed <= a->stats.elapsed) return std::nan("");
     const auto at = [&name](const DutySample& s) -> double {
         const auto it = s.profile.find(name);
@@ -159,12 +158,7 @@ double shareBetween(const AlarmFlight& f, const std::string& name, double t0, do
 
 /// Interrupts of `which` taken per second between the samples at or after t0 and t1.
 double interruptRateBetween(const AlarmFlight& f, lmg::agc::Interrupt which, double t0, double t1) {
-    const DutySample* a = nullptr;
-    const DutySample* b = nullptr;
-    for (const DutySample& s : f.samples) {
-        if (!a && s.tS >= t0) a = &s;
-        if (!b && s.tS >= t1) b = &s;
-    }
+    const auto [a, b] = samplesAt(f, t0, t1);
     if (!a || !b || b->stats.elapsed <= a->stats.elapsed) return std::nan("");
     const auto i = lmg::agc::index(which);
     const double seconds = static_cast<double>(b->stats.elapsed - a->stats.elapsed) * 12.0 / 1024000.0;
