@@ -556,6 +556,15 @@ std::int64_t Machine::workBetween(Mct t0, Mct t1) const {
            static_cast<std::int64_t>(stealsBefore(t1) - stealsBefore(t0));
 }
 
+void Machine::workUntil(Mct stop, Mct& remaining, Mct& cycles) {
+    // Not done by `stop`, so less than the remaining work was done (a negative amount while a
+    // burst of increments is being served): the work that fits moves from one to the other.
+    const std::int64_t w = workBetween(now_, stop);
+    remaining = static_cast<Mct>(static_cast<std::int64_t>(remaining) - w);
+    cycles = static_cast<Mct>(static_cast<std::int64_t>(cycles) + w);
+    now_ = stop;
+}
+
 // ---- events -------------------------------------------------------------------------------------
 
 void Machine::schedule(Mct at, std::function<void()> apply) {
@@ -773,12 +782,7 @@ void Machine::run(Mct until) {
                     isrRemaining_ = next.cost;
                 }
             } else {
-                // Not done by `stop`, so less than the remaining work was done (a negative amount
-                // while a burst of increments is being served).
-                const std::int64_t w = workBetween(now_, stop);
-                isrRemaining_ = static_cast<Mct>(static_cast<std::int64_t>(isrRemaining_) - w);
-                isrCycles_ = static_cast<Mct>(static_cast<std::int64_t>(isrCycles_) + w);
-                now_ = stop;
+                workUntil(stop, isrRemaining_, isrCycles_);
             }
             continue;
         }
@@ -805,10 +809,7 @@ void Machine::run(Mct until) {
                 jaskRemaining_ = 0;
                 now_ = tf;
             } else {
-                const std::int64_t w = workBetween(now_, stop);
-                jaskRemaining_ = static_cast<Mct>(static_cast<std::int64_t>(jaskRemaining_) - w);
-                isrCycles_ = static_cast<Mct>(static_cast<std::int64_t>(isrCycles_) + w);
-                now_ = stop;
+                workUntil(stop, jaskRemaining_, isrCycles_);
             }
             continue;
         }
@@ -840,10 +841,7 @@ void Machine::run(Mct until) {
             if (software_)
                 software_->foregroundDone();
         } else {
-            const std::int64_t w = workBetween(now_, stop);
-            fgRemaining_ = static_cast<Mct>(static_cast<std::int64_t>(fgRemaining_) - w);
-            fgCycles_ = static_cast<Mct>(static_cast<std::int64_t>(fgCycles_) + w);
-            now_ = stop;
+            workUntil(stop, fgRemaining_, fgCycles_);
         }
     }
 }

@@ -219,6 +219,8 @@ class Machine final : public Bus {
     /// Processor cycles in [t0, t1): the span less the steals in it. Negative when a burst of
     /// simultaneous increments is still being served at t1.
     std::int64_t workBetween(Mct t0, Mct t1) const;
+    /// Does the work that fits in [now, stop) of `remaining` into `cycles`; now becomes stop.
+    void workUntil(Mct stop, Mct& remaining, Mct& cycles);
     Mct nextEventTime() const {
         // hardwareNext_ is refreshed whenever a timer or a periodic source is set or has fired.
         Mct t = hardwareNext_;
